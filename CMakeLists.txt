@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.16)
+project(zipit VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Zippable ribbons: cut plans for a single ribbon that zips up into a shape")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ZIPIT_BUILD_CLI "Build the zipit command-line program" ON)
+option(ZIPIT_BUILD_TESTS "Build the Catch2 tests" ${PROJECT_IS_TOP_LEVEL})
+option(ZIPIT_BUILD_EXAMPLES "Build the example programs" ${PROJECT_IS_TOP_LEVEL})
+option(ZIPIT_BUILD_BENCHMARKS "Build the benchmark programs" ${PROJECT_IS_TOP_LEVEL})
+option(ZIPIT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+include(cmake/ZipitCompiler.cmake)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
+
+add_library(zipit
+  src/error.cpp
+  src/mesh_build.cpp
+  src/mesh_io.cpp
+  src/eigen_adapters.cpp
+  src/topology.cpp
+  src/shapes.cpp
+)
+add_library(zipit::zipit ALIAS zipit)
+target_compile_features(zipit PUBLIC cxx_std_17)
+set_target_properties(zipit PROPERTIES CXX_EXTENSIONS OFF POSITION_INDEPENDENT_CODE ON
+                                       EXPORT_NAME zipit VERSION ${PROJECT_VERSION})
+target_include_directories(zipit PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(zipit PUBLIC Eigen3::Eigen CGAL::CGAL)
+zipit_target_warnings(zipit)
+
+if(ZIPIT_BUILD_CLI)
+  add_subdirectory(src/cli)
+endif()
+if(ZIPIT_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(ZIPIT_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+if(ZIPIT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+include(cmake/ZipitInstall.cmake)

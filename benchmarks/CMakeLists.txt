@@ -1,0 +1,2 @@
+add_executable(bench_mesh bench_mesh.cpp)
+target_link_libraries(bench_mesh PRIVATE zipit::zipit)

@@ -1,0 +1,9 @@
+#pragma once
+// Everything zipit offers, in pipeline order.
+#include "zipit/error.hpp"
+#include "zipit/mesh.hpp"
+#include "zipit/mesh_build.hpp"
+#include "zipit/mesh_io.hpp"
+#include "zipit/eigen_adapters.hpp"
+#include "zipit/topology.hpp"
+#include "zipit/shapes.hpp"

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Installs the Debian packages zipit needs to build and test, but only those that are missing,
+# so a second run costs a dpkg query and nothing else. Used by both README commands and by CI.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build ccache pkg-config
+  libeigen3-dev      # linear algebra (required)
+  libcgal-dev        # half-edge mesh, IO, geodesics, CDT (required, header-only)
+  libgmp-dev libmpfr-dev libboost-dev  # CGAL's own dependencies
+  catch2             # unit tests (Catch2 v2)
+  libcli11-dev       # command-line parsing for the zipit program
+  nlohmann-json3-dev # report.json writer
+  libsuitesparse-dev # optional CHOLMOD solver (faster sparse Cholesky)
+)
+if [[ "${ZIPIT_WITH_FUZZ:-0}" == 1 ]]; then packages+=(clang libclang-rt-dev); fi
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+if ((${#missing[@]} == 0)); then exit 0; fi
+
+echo "zipit: installing missing packages: ${missing[*]}" >&2
+sudo_cmd=()
+if [[ $(id -u) -ne 0 ]]; then sudo_cmd=(sudo); fi
+export DEBIAN_FRONTEND=noninteractive
+# A fresh machine has empty or stale package lists: update before installing.
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

@@ -1,0 +1,143 @@
+#include "zipit/mesh_io.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+#include <CGAL/IO/OBJ.h>
+#include <CGAL/IO/OFF.h>
+#include <CGAL/IO/PLY.h>
+#include <CGAL/IO/STL.h>
+
+#include "zipit/error.hpp"
+
+namespace zipit {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string quoted(const fs::path& path) { return "'" + path.string() + "'"; }
+
+const char* format_name(MeshFormat format) {
+  switch (format) {
+  case MeshFormat::off: return "OFF";
+  case MeshFormat::obj: return "OBJ";
+  case MeshFormat::ply: return "PLY";
+  case MeshFormat::stl: return "STL";
+  }
+  return "?";
+}
+
+// A header that announces far more elements than the file can hold is refused before CGAL's
+// reader reserves memory for them.
+void check_off_header_fits(std::istream& in, std::uintmax_t file_size, const fs::path& path) {
+  std::string token;
+  std::vector<std::string> words;
+  std::string line;
+  while (words.size() < 4 && std::getline(in, line)) {
+    line = line.substr(0, line.find('#'));
+    std::istringstream tokens(line);
+    while (words.size() < 4 && tokens >> token) words.push_back(token);
+  }
+  in.clear();
+  in.seekg(0);
+  if (words.empty() || words[0].find("OFF") == std::string::npos) return; // CGAL will complain
+  if (words.size() > 1 && words[1] == "BINARY") return;
+  if (words.size() < 4) return;
+  try {
+    const double vertices = std::stod(words[1]), faces = std::stod(words[2]);
+    // Shortest possible ASCII records: "0 0 0\n" and "3 0 1 2\n".
+    if (vertices < 0 || faces < 0 || 6.0 * vertices + 8.0 * faces > double(file_size) + 64.0) {
+      throw Error("OFF file " + quoted(path) + " announces " + words[1] + " vertices and " +
+                  words[2] + " faces, but holds only " + std::to_string(file_size) +
+                  " bytes (truncated or corrupt header)");
+    }
+  } catch (const std::invalid_argument&) {
+  } catch (const std::out_of_range&) {
+  }
+}
+
+} // namespace
+
+MeshFormat mesh_format_from_path(const fs::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext == ".off") return MeshFormat::off;
+  if (ext == ".obj") return MeshFormat::obj;
+  if (ext == ".ply") return MeshFormat::ply;
+  if (ext == ".stl") return MeshFormat::stl;
+  throw Error("unknown mesh format " + (ext.empty() ? std::string("(no extension)") : "'" + ext + "'") +
+              " of " + quoted(path) + "; zipit reads .off, .obj, .ply and .stl");
+}
+
+PolygonSoup read_polygon_soup(const fs::path& path) {
+  const MeshFormat format = mesh_format_from_path(path);
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (!fs::exists(status)) throw Error("mesh file " + quoted(path) + " does not exist");
+  if (fs::is_directory(status)) throw Error("mesh file " + quoted(path) + " is a directory");
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) throw Error("cannot read mesh file " + quoted(path) + ": " + ec.message());
+  if (size == 0) throw Error("mesh file " + quoted(path) + " is empty");
+
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("cannot open mesh file " + quoted(path) + " for reading");
+
+  PolygonSoup soup;
+  bool ok = false;
+  try {
+    switch (format) {
+    case MeshFormat::off:
+      check_off_header_fits(in, size, path);
+      ok = CGAL::IO::read_OFF(in, soup.points, soup.polygons);
+      break;
+    case MeshFormat::obj: ok = CGAL::IO::read_OBJ(in, soup.points, soup.polygons); break;
+    case MeshFormat::ply: ok = CGAL::IO::read_PLY(in, soup.points, soup.polygons); break;
+    case MeshFormat::stl: ok = CGAL::IO::read_STL(in, soup.points, soup.polygons); break;
+    }
+  } catch (const Error&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw Error("cannot parse " + std::string(format_name(format)) + " file " + quoted(path) +
+                ": " + e.what());
+  }
+  if (!ok) {
+    throw Error("cannot parse " + std::string(format_name(format)) + " file " + quoted(path) +
+                " (malformed or truncated)");
+  }
+  if (soup.polygons.empty()) {
+    throw Error(std::string(format_name(format)) + " file " + quoted(path) + " holds no faces");
+  }
+  return soup;
+}
+
+BuiltMesh read_mesh(const fs::path& path, const MeshCheckOptions& options) {
+  PolygonSoup soup = read_polygon_soup(path);
+  try {
+    return build_mesh(std::move(soup), options);
+  } catch (const Error& e) {
+    throw Error(path.filename().string() + ": " + e.what());
+  }
+}
+
+void write_mesh(const fs::path& path, const Mesh& mesh) {
+  const MeshFormat format = mesh_format_from_path(path);
+  std::ofstream out(path);
+  if (!out) throw Error("cannot write mesh file " + quoted(path));
+  const auto np = CGAL::parameters::stream_precision(17);
+  bool ok = false;
+  switch (format) {
+  case MeshFormat::off: ok = CGAL::IO::write_OFF(out, mesh, np); break;
+  case MeshFormat::obj: ok = CGAL::IO::write_OBJ(out, mesh, np); break;
+  default:
+    throw Error("cannot write " + std::string(format_name(format)) + " file " + quoted(path) +
+                "; zipit writes .off and .obj");
+  }
+  out.flush();
+  if (!ok || !out) throw Error("failed while writing mesh file " + quoted(path));
+}
+
+} // namespace zipit

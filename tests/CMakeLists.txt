@@ -1,0 +1,43 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_executable(zipit_tests
+  main.cpp
+  test_mesh_build.cpp
+  test_mesh_io.cpp
+  test_topology.cpp
+  test_eigen_adapters.cpp
+  test_shapes.cpp
+  test_cgal_meshes.cpp
+)
+target_link_libraries(zipit_tests PRIVATE zipit::zipit Catch2::Catch2)
+zipit_target_warnings(zipit_tests)
+
+# Real meshes from Debian's libcgal-demo, cached outside the source tree. The fetch runs as a
+# ctest fixture so plain `ctest` works; tests that need the meshes skip with a message when the
+# package cannot be had.
+if(DEFINED ENV{ZIPIT_DATA_DIR})
+  set(ZIPIT_DATA_DIR_DEFAULT $ENV{ZIPIT_DATA_DIR})
+else()
+  set(ZIPIT_DATA_DIR_DEFAULT $ENV{HOME}/.cache/zipit/cgal-meshes)
+endif()
+set(ZIPIT_DATA_DIR ${ZIPIT_DATA_DIR_DEFAULT} CACHE PATH "Where the CGAL test meshes are cached")
+add_test(NAME fetch_cgal_meshes
+         COMMAND ${CMAKE_COMMAND} -E env ZIPIT_DATA_DIR=${ZIPIT_DATA_DIR}
+                 bash ${PROJECT_SOURCE_DIR}/scripts/fetch-test-data.sh --optional)
+set_tests_properties(fetch_cgal_meshes PROPERTIES FIXTURES_SETUP cgal_meshes)
+
+catch_discover_tests(zipit_tests
+  PROPERTIES ENVIRONMENT "ZIPIT_DATA_DIR=${ZIPIT_DATA_DIR}" FIXTURES_REQUIRED cgal_meshes)
+
+# Installs zipit into a scratch prefix and builds a tiny outside project against the installed
+# package with find_package(zipit), then runs it.
+add_test(NAME consumer_find_package
+         COMMAND ${CMAKE_COMMAND}
+           -DZIPIT_BUILD_DIR=${PROJECT_BINARY_DIR}
+           -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work
+           -DGENERATOR=${CMAKE_GENERATOR}
+           -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 900)
