@@ -24,6 +24,10 @@ add_library(zipit
   src/eigen_adapters.cpp
   src/topology.cpp
   src/shapes.cpp
+  src/labels.cpp
+  src/segmentation_view.cpp
+  src/decomposition.cpp
+  src/auto_decompose.cpp
 )
 add_library(zipit::zipit ALIAS zipit)
 target_compile_features(zipit PUBLIC cxx_std_17)

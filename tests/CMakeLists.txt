@@ -9,6 +9,10 @@ add_executable(zipit_tests
   test_eigen_adapters.cpp
   test_shapes.cpp
   test_cgal_meshes.cpp
+  test_labels.cpp
+  test_segmentation_view.cpp
+  test_decomposition.cpp
+  test_auto_decompose.cpp
 )
 target_link_libraries(zipit_tests PRIVATE zipit::zipit Catch2::Catch2)
 zipit_target_warnings(zipit_tests)

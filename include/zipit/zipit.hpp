@@ -7,3 +7,7 @@
 #include "zipit/eigen_adapters.hpp"
 #include "zipit/topology.hpp"
 #include "zipit/shapes.hpp"
+#include "zipit/labels.hpp"
+#include "zipit/segmentation_view.hpp"
+#include "zipit/decomposition.hpp"
+#include "zipit/auto_decompose.hpp"

@@ -1,4 +1,5 @@
 // The zipit command-line program. Exit codes: 0 success, 2 bad input or options, 1 internal failure.
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -36,6 +37,58 @@ int run_info(const std::string& mesh_path, bool as_json) {
   return 0;
 }
 
+// Writes the labels and the pictures of a segmentation; on failure no output is left behind.
+void write_decomposition_outputs(const fs::path& labels_path, const zipit::Mesh& mesh,
+                                 const std::vector<int>& labels, const std::string& comment) {
+  fs::path svg = labels_path, ply = labels_path;
+  svg.replace_extension(".svg");
+  ply.replace_extension(".ply");
+  std::vector<fs::path> written;
+  try {
+    zipit::write_labels(labels_path, labels, comment);
+    written.push_back(labels_path);
+    zipit::write_segmentation_svg(svg, mesh, labels);
+    written.push_back(svg);
+    zipit::write_segmentation_ply(ply, mesh, labels);
+    written.push_back(ply);
+  } catch (...) {
+    for (const fs::path& p : written) fs::remove(p);
+    throw;
+  }
+  std::cout << "wrote " << labels_path.string() << ", " << svg.string() << ", " << ply.string() << "\n";
+}
+
+int run_decompose(const std::string& mesh_path, int k, const std::string& labels_in,
+                  const std::string& labels_out) {
+  if ((k > 0) == !labels_in.empty()) throw zipit::Error("decompose: give either --auto K or --labels FILE");
+  const zipit::Mesh mesh = zipit::read_mesh(mesh_path).mesh;
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<int> labels;
+  zipit::Decomposition d;
+  if (k > 0) {
+    zipit::AutoDecomposition a = zipit::auto_decompose(mesh, k);
+    labels = std::move(a.labels);
+    d = std::move(a.decomposition);
+  } else {
+    labels = zipit::read_labels(labels_in, mesh.number_of_faces());
+    d = zipit::decompose(mesh, labels);
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cout << mesh_path << ": " << d.cylinders.size() << " cylinders, " << d.interfaces.size()
+            << " interfaces, " << d.junctions.size() << " junctions (" << seconds << " s)\n";
+  for (const zipit::Cylinder& c : d.cylinders) {
+    std::cout << "  cylinder " << c.label << ": " << c.faces.size() << " faces, neighbours";
+    for (int n : d.adjacency[c.label]) std::cout << " " << n;
+    std::cout << ", seam " << c.seam.size() << " vertices\n";
+  }
+  if (!labels_out.empty()) {
+    write_decomposition_outputs(labels_out, mesh, labels,
+                                "zipit decompose " + fs::path(mesh_path).filename().string() +
+                                    (k > 0 ? " --auto " + std::to_string(k) : " --labels " + labels_in));
+  }
+  return 0;
+}
+
 int run_shape(const std::string& name, int resolution, bool closed, const std::string& out) {
   zipit::Mesh mesh;
   if (name == "tube") mesh = zipit::make_tube({1.0, 4.0, resolution});
@@ -45,7 +98,12 @@ int run_shape(const std::string& name, int resolution, bool closed, const std::s
     zipit::TShapeOptions o;
     o.resolution = resolution;
     o.closed = closed;
-    mesh = zipit::make_t_shape(o).mesh;
+    zipit::TShape tee = zipit::make_t_shape(o);
+    fs::path labels = out;
+    labels.replace_extension(".labels");
+    zipit::write_labels(labels, tee.labels, "the paper's T labelling: 0 left arm, 1 right arm, 2 stem");
+    std::cout << "wrote " << labels.string() << " (the paper's three-cylinder labelling)\n";
+    mesh = std::move(tee.mesh);
   } else {
     throw zipit::Error("unknown shape '" + name + "'; choose tube, capsule, torus or t");
   }
@@ -76,6 +134,15 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(2, 4096));
   shape->add_flag("--closed", closed, "t shape: close the arm ends");
 
+  std::string decompose_mesh, decompose_labels_in, decompose_out;
+  int auto_k = 0;
+  auto* decompose = app.add_subcommand("decompose", "Split a mesh into cylinders; write an editable labels file and pictures");
+  decompose->add_option("MESH", decompose_mesh, "mesh file")->required();
+  decompose->add_option("--auto", auto_k, "automatic decomposition into K cylinders")->check(CLI::Range(1, 1000));
+  decompose->add_option("--labels", decompose_labels_in, "check an existing labels file instead");
+  decompose->add_option("-o,--output", decompose_out,
+                        "labels file to write; LABELS.svg and LABELS.ply beside it show the regions");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -87,6 +154,7 @@ int main(int argc, char** argv) {
   try {
     if (*info) return run_info(mesh_path, as_json);
     if (*shape) return run_shape(shape_name, resolution, closed, shape_out);
+    if (*decompose) return run_decompose(decompose_mesh, auto_k, decompose_labels_in, decompose_out);
   } catch (const zipit::Error& e) {
     std::cerr << "zipit: " << e.what() << "\n";
     return 2;

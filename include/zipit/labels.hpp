@@ -1,0 +1,45 @@
+#pragma once
+// Per-face labels: which cylinder each face belongs to, and the text file that stores them.
+//
+// File format: whitespace-separated integers (any number per line), one per face in the mesh's
+// face order; `#` starts a comment that runs to the end of the line. -1 removes a face (holes,
+// open boundaries); 0, 1, 2, ... name the cylinders, numbered without gaps. For example
+//
+//   # left arm, right arm, stem
+//   0 0 0 1 1
+//   2 2 -1   # a removed face
+#include <cstddef>
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace zipit {
+
+/// One label per face, indexed by `f.idx()`: -1 removes the face, 0..K-1 name the K cylinders.
+using FaceLabels = std::vector<int>;
+
+/// The label that removes a face.
+constexpr int removed_label = -1;
+
+/// Parses labels text for a mesh of `face_count` faces. Strict: throws zipit::Error, starting
+/// with `source_name` and the line number, for a token that is not an integer (or does not fit an
+/// int), a negative label other than -1, fewer or more labels than faces, a gap in the cylinder
+/// labels (0, 1, 3 without 2) and labels that remove every face.
+FaceLabels parse_labels(std::istream& in, std::size_t face_count, const std::string& source_name);
+
+/// Reads a labels file (see parse_labels()). Also throws zipit::Error for a missing or unreadable
+/// file, a directory and an empty file.
+FaceLabels read_labels(const std::filesystem::path& path, std::size_t face_count);
+
+/// Writes `labels` (checked with check_labels()) as a labels file: a `#` header explaining the
+/// format, each line of `comment` as a `#` line, then one label per line. The file appears only
+/// once complete. Throws zipit::Error if the labels are invalid or the file cannot be written.
+void write_labels(const std::filesystem::path& path, const FaceLabels& labels,
+                  const std::string& comment = "");
+
+/// The checks of parse_labels() for labels made in code: count, range, no gaps, at least one
+/// cylinder. Messages name the face index instead of a line.
+void check_labels(const FaceLabels& labels, std::size_t face_count);
+
+} // namespace zipit

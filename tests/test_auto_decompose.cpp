@@ -1,0 +1,68 @@
+#include <catch2/catch.hpp>
+
+#include "decomposition_checks.hpp"
+#include "test_support.hpp"
+#include "zipit/auto_decompose.hpp"
+#include "zipit/error.hpp"
+#include "zipit/mesh_io.hpp"
+#include "zipit/shapes.hpp"
+
+using namespace zipit;
+using Catch::Matchers::Contains;
+
+TEST_CASE("auto_decompose: CGAL meshes always validate for k = 2..8", "[auto_decompose][cgal][slow]") {
+  for (const char* name : {"bunny00", "cow", "homer", "mushroom"}) {
+    const auto file = test::cgal_mesh(name);
+    if (file.empty()) {
+      WARN("skipped: " << name << ".off not found in " << test::cgal_mesh_dir());
+      continue;
+    }
+    const Mesh mesh = read_mesh(file).mesh;
+    for (int k = 2; k <= 8; ++k) {
+      INFO(name << ", k = " << k);
+      const AutoDecomposition a = auto_decompose(mesh, k);
+      REQUIRE(a.decomposition.cylinders.size() == std::size_t(k));
+      REQUIRE(a.labels.size() == mesh.number_of_faces());
+      test::require_valid_decomposition(mesh, a.decomposition);
+    }
+  }
+}
+
+TEST_CASE("auto_decompose: a long capsule in three needs its middle band cut open", "[auto_decompose]") {
+  const Mesh capsule = make_capsule({1.0, 8.0, 32});
+  const AutoDecomposition a = auto_decompose(capsule, 3);
+  REQUIRE(a.decomposition.cylinders.size() == 3);
+  CHECK(a.repairs > 0);
+  test::require_valid_decomposition(capsule, a.decomposition);
+}
+
+TEST_CASE("auto_decompose: k = 1 on a closed surface gives one tube", "[auto_decompose]") {
+  const Mesh capsule = make_capsule({1.0, 3.0, 24});
+  const AutoDecomposition a = auto_decompose(capsule, 1);
+  REQUIRE(a.decomposition.cylinders.size() == 1);
+  CHECK(a.extremities.size() == 2);
+  test::require_valid_decomposition(capsule, a.decomposition);
+}
+
+TEST_CASE("auto_decompose: the open T's ends serve as the three extremities", "[auto_decompose]") {
+  TShapeOptions o;
+  o.resolution = 10;
+  const TShape tee = make_t_shape(o);
+  const AutoDecomposition a = auto_decompose(tee.mesh, 3);
+  CHECK(a.extremities.empty()); // no hole punched: the open ends are the open boundaries
+  REQUIRE(a.decomposition.cylinders.size() == 3);
+  test::require_valid_decomposition(tee.mesh, a.decomposition);
+  REQUIRE_THROWS_WITH(auto_decompose(tee.mesh, 2), Contains("3 open boundaries") && Contains("k >= 3"));
+}
+
+TEST_CASE("auto_decompose: surfaces with handles get the labels-file route", "[auto_decompose][errors]") {
+  REQUIRE_THROWS_WITH(auto_decompose(make_torus(), 3), Contains("genus 1") && Contains("labels file"));
+  for (auto [name, genus] : {std::pair{"elephant", 3}, {"knot", 1}}) {
+    const auto file = test::cgal_mesh(name);
+    if (file.empty()) continue;
+    REQUIRE_THROWS_WITH(auto_decompose(read_mesh(file).mesh, 4),
+                        Contains("genus " + std::to_string(genus)) && Contains("--labels"));
+  }
+  REQUIRE_THROWS_WITH(auto_decompose(make_capsule(), 0), Contains("k >= 1"));
+  REQUIRE_THROWS_WITH(auto_decompose(make_capsule({1, 1, 8}), 40), Contains("too many"));
+}
