@@ -13,9 +13,14 @@ add_executable(zipit_tests
   test_segmentation_view.cpp
   test_decomposition.cpp
   test_auto_decompose.cpp
+  test_cli.cpp
 )
 target_link_libraries(zipit_tests PRIVATE zipit::zipit Catch2::Catch2)
 zipit_target_warnings(zipit_tests)
+if(TARGET zipit_cli)
+  target_compile_definitions(zipit_tests PRIVATE ZIPIT_CLI_PATH="$<TARGET_FILE:zipit_cli>")
+  add_dependencies(zipit_tests zipit_cli)
+endif()
 
 # Real meshes from Debian's libcgal-demo, cached outside the source tree. The fetch runs as a
 # ctest fixture so plain `ctest` works; tests that need the meshes skip with a message when the
