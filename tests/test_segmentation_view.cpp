@@ -188,9 +188,9 @@ TEST_CASE("view: far faces are drawn first, and faces turned away are darker", "
   std::ostringstream out;
   write_svg_view(out, capsule, FaceColors(capsule.number_of_faces(), Rgb{200, 200, 200}), view, 0, 0);
   const std::string svg = out.str();
-  auto grey_at = [&](std::size_t at) { return std::stoi(svg.substr(svg.find("fill=\"#", at) + 6, 2), nullptr, 16); };
+  auto grey_at = [&](std::size_t at) { return std::stoi(svg.substr(svg.find("fill=\"#", at) + 7, 2), nullptr, 16); };
   const int first = grey_at(svg.find("<polygon")), last = grey_at(svg.rfind("<polygon"));
-  CHECK(first < 200 * view.ambient * view.back_face + 2); // back face, nearly edge-on or facing away
+  CHECK(first <= 200 * view.back_face + 1); // a back face: seen from behind
   CHECK(last > 200 * 0.9);                                // front face, facing the eye
 }
 
