@@ -28,6 +28,10 @@ add_library(zipit
   src/segmentation_view.cpp
   src/decomposition.cpp
   src/auto_decompose.cpp
+  src/constraints.cpp
+  src/symmetric_dirichlet.cpp
+  src/parameterization.cpp
+  src/param_view.cpp
 )
 add_library(zipit::zipit ALIAS zipit)
 target_compile_features(zipit PUBLIC cxx_std_17)

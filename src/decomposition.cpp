@@ -8,6 +8,7 @@
 #include <sstream>
 #include <unordered_map>
 
+#include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
 
 #include "zipit/error.hpp"
@@ -244,6 +245,36 @@ std::vector<Vertex> shortest_seam(const Mesh& mesh, const Labelling& lab, int r,
   return path;
 }
 
+// The parameterization maps each loop to a straight line, so an inner edge joining two vertices
+// of one loop (a chord, or the inner edge of a triangle with two edges on the loop) would have to
+// collapse a triangle. Split every such edge at its midpoint, and its two triangles with it.
+void split_chords(CutCylinder& cut) {
+  Mesh& m = cut.mesh;
+  for (const std::vector<Vertex>* loop : {&cut.open_loop, &cut.far_loop}) {
+    std::vector<char> on_loop(m.number_of_vertices(), 0);
+    for (Vertex v : *loop) on_loop[v.idx()] = 1;
+    std::vector<Edge> chords;
+    for (Edge e : m.edges()) {
+      const Halfedge h = m.halfedge(e);
+      if (!m.is_border(e) && on_loop[m.source(h).idx()] && on_loop[m.target(h).idx()]) chords.push_back(e);
+    }
+    for (Edge e : chords) {
+      const Halfedge h = m.halfedge(e);
+      const Face f1 = m.face(h), f2 = m.face(m.opposite(h));
+      const Face original1 = cut.surface_face[f1.idx()], original2 = cut.surface_face[f2.idx()];
+      const Point_3 mid = CGAL::midpoint(m.point(m.source(h)), m.point(m.target(h)));
+      const Halfedge into_mid = CGAL::Euler::split_edge(h, m); // source(h) -> mid, then h: mid -> target
+      m.point(m.target(into_mid)) = mid;
+      cut.surface_vertex.push_back(Mesh::null_vertex());
+      CGAL::Euler::split_face(into_mid, m.next(h), m);
+      cut.surface_face.push_back(original1);
+      CGAL::Euler::split_face(m.opposite(h), m.next(m.opposite(into_mid)), m);
+      cut.surface_face.push_back(original2);
+      ++cut.split_edges;
+    }
+  }
+}
+
 CutCylinder cut_open(const Mesh& mesh, const Labelling& lab, int r, const std::vector<Face>& faces,
                      const std::vector<Vertex>& seam, const CylinderLoop& open_loop,
                      const CylinderLoop& far_loop) {
@@ -329,6 +360,8 @@ CutCylinder cut_open(const Mesh& mesh, const Labelling& lab, int r, const std::v
   };
   cut.open_loop = cut_loop(open_loop, seam.front());
   cut.far_loop = cut_loop(far_loop, seam.back());
+
+  split_chords(cut);
 
   const TopologySummary t = topology_summary(cut.mesh);
   if (t.boundary_loops != 1 || t.euler_characteristic != 1 || cut.open_loop.front() != cut.seam_b.front() ||

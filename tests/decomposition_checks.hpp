@@ -34,14 +34,29 @@ inline void require_valid_cut(const Mesh& mesh, const Cylinder& c) {
   const TopologySummary t = topology_summary(cut.mesh);
   REQUIRE(t.boundary_loops == 1);
   REQUIRE(t.euler_characteristic == 1); // a disk
-  REQUIRE(cut.mesh.number_of_faces() == c.faces.size());
+  REQUIRE(cut.mesh.number_of_faces() == c.faces.size() + 2 * cut.split_edges);
+  REQUIRE(cut.surface_face.size() == cut.mesh.number_of_faces());
+  REQUIRE(cut.surface_vertex.size() == cut.mesh.number_of_vertices());
   REQUIRE(cut.seam_a.size() == c.seam.size());
   for (std::size_t i = 0; i < c.seam.size(); ++i) {
     REQUIRE(cut.seam_a[i] != cut.seam_b[i]);
     REQUIRE(cut.surface_vertex[cut.seam_a[i].idx()] == c.seam[i]);
     REQUIRE(cut.surface_vertex[cut.seam_b[i].idx()] == c.seam[i]);
   }
-  for (Vertex v : cut.mesh.vertices()) REQUIRE(cut.mesh.point(v) == mesh.point(cut.surface_vertex[v.idx()]));
+  std::size_t added = 0;
+  for (Vertex v : cut.mesh.vertices()) {
+    if (cut.surface_vertex[v.idx()] == Mesh::null_vertex()) ++added;
+    else REQUIRE(cut.mesh.point(v) == mesh.point(cut.surface_vertex[v.idx()]));
+  }
+  REQUIRE(added == cut.split_edges);
+  // No inner edge joins two vertices of the same loop (they would collapse when loops are straight).
+  for (const auto* loop : {&cut.open_loop, &cut.far_loop}) {
+    std::set<Vertex> on(loop->begin(), loop->end());
+    for (Edge e : cut.mesh.edges()) {
+      const Halfedge h = cut.mesh.halfedge(e);
+      if (!cut.mesh.is_border(e)) REQUIRE_FALSE((on.count(cut.mesh.source(h)) && on.count(cut.mesh.target(h))));
+    }
+  }
   REQUIRE(cut.open_loop.size() == c.open_loop.vertices.size() + 1);
   REQUIRE(cut.far_loop.size() == c.far_loop.vertices.size() + 1);
   REQUIRE(cut.open_loop.front() == cut.seam_b.front());

@@ -26,10 +26,14 @@ struct CylinderLoop {
 
 /// A cylinder cut open along its seam: a disk whose boundary is, in order, seam side A, the far
 /// loop, seam side B (reversed), the open loop. Vertex and face indices are the cut mesh's own.
+/// Inner edges joining two vertices of one loop are split at their midpoints (the loops become
+/// straight lines in the parameterization, which would flatten the triangles beside such an edge);
+/// the vertices so added have no input vertex.
 struct CutCylinder {
   Mesh mesh;
-  std::vector<Vertex> surface_vertex; ///< cut vertex index -> vertex of the input mesh
-  std::vector<Face> surface_face;     ///< cut face index -> face of the input mesh
+  std::vector<Vertex> surface_vertex; ///< cut vertex index -> input vertex (null for added ones)
+  std::vector<Face> surface_face;     ///< cut face index -> face of the input mesh it lies in
+  std::size_t split_edges = 0;        ///< inner edges split as described above
   /// The seam's two copies, from the open loop to the far loop: `seam_a[i]` and `seam_b[i]` are
   /// the two cut vertices of seam vertex i. Side A lies to the left of the seam walked that way.
   std::vector<Vertex> seam_a, seam_b;

@@ -1,0 +1,104 @@
+#pragma once
+// Per-triangle pieces of the symmetric Dirichlet energy shared by the energy functions and the
+// solvers: uv edge matrices, the closed-form 2x2 SVD, gradient and (projected) Hessian with
+// respect to J, and the flip-free step of one triangle.
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace zipit::detail {
+
+/// [u1 - u0, u2 - u0] of one triangle, from stacked uv X.
+inline Eigen::Matrix2d uv_edges(const std::array<Eigen::Index, 3>& c, const Eigen::VectorXd& X) {
+  const Eigen::Vector2d u0 = X.segment<2>(2 * c[0]);
+  Eigen::Matrix2d E;
+  E.col(0) = X.segment<2>(2 * c[1]) - u0;
+  E.col(1) = X.segment<2>(2 * c[2]) - u0;
+  return E;
+}
+
+/// J = U diag(s1, s2) V^T with U, V rotations, s1 >= |s2| (s2 < 0 when det J < 0).
+struct Svd2 {
+  Eigen::Matrix2d U, V;
+  double s1, s2;
+};
+
+inline Svd2 svd2(const Eigen::Matrix2d& J) {
+  const double e = 0.5 * (J(0, 0) + J(1, 1)), f = 0.5 * (J(0, 0) - J(1, 1));
+  const double g = 0.5 * (J(1, 0) + J(0, 1)), h = 0.5 * (J(1, 0) - J(0, 1));
+  const double q = std::hypot(e, h), r = std::hypot(f, g);
+  const double a1 = std::atan2(g, f), a2 = std::atan2(h, e);
+  const double beta = 0.5 * (a2 + a1), gamma = 0.5 * (a2 - a1);
+  Svd2 s;
+  s.U = Eigen::Rotation2Dd(beta).toRotationMatrix();
+  s.V = Eigen::Rotation2Dd(-gamma).toRotationMatrix();
+  s.s1 = q + r;
+  s.s2 = q - r;
+  return s;
+}
+
+/// The smallest positive root of a s^2 + b s + c (c > 0), or +infinity. A nearly vanishing a is
+/// treated as the linear case, with a tolerance relative to the other coefficients.
+inline double smallest_positive_root(double a, double b, double c) {
+  const double inf = std::numeric_limits<double>::infinity();
+  if (std::abs(a) <= 1e-12 * (std::abs(b) + std::abs(c))) return b < 0 ? -c / b : inf;
+  const double disc = b * b - 4 * a * c;
+  if (disc < 0) return inf;
+  const double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
+  double best = inf;
+  for (double root : {q / a, q != 0 ? c / q : inf}) {
+    if (root > 0) best = std::min(best, root);
+  }
+  return best;
+}
+
+/// Gradient (vec, row-major: J00, J01, J10, J11) and Hessian of D(J) = |J|^2 + |J^-1|^2 for
+/// det J > 0, from the analytic eigensystem (Smith et al. 2019, "Analytic eigensystems for
+/// isotropic distortion energies"). With `project`, negative eigenvalues are clamped to zero.
+inline void symmetric_dirichlet_derivatives(const Eigen::Matrix2d& J, bool project, Eigen::Vector4d& grad,
+                                            Eigen::Matrix4d& hess) {
+  const Svd2 s = svd2(J);
+  const double s1 = s.s1, s2 = s.s2;
+  const double p1 = 2 * s1 - 2 / (s1 * s1 * s1), p2 = 2 * s2 - 2 / (s2 * s2 * s2);
+  auto vec = [](const Eigen::Matrix2d& M) { return Eigen::Vector4d(M(0, 0), M(0, 1), M(1, 0), M(1, 1)); };
+  const Eigen::Matrix2d G = s.U * Eigen::Vector2d(p1, p2).asDiagonal() * s.V.transpose();
+  grad = vec(G);
+
+  Eigen::Matrix2d d1, d2, twist, flip;
+  d1 << 1, 0, 0, 0;
+  d2 << 0, 0, 0, 1;
+  twist << 0, -1, 1, 0;
+  flip << 0, 1, 1, 0;
+  const double r = 1 / std::sqrt(2.0);
+  const Eigen::Vector4d q[4] = {vec(s.U * d1 * s.V.transpose()), vec(s.U * d2 * s.V.transpose()),
+                                r * vec(s.U * twist * s.V.transpose()), r * vec(s.U * flip * s.V.transpose())};
+  double lambda[4] = {2 + 6 / std::pow(s1, 4), 2 + 6 / std::pow(s2, 4),
+                      // rotation mode: (p1 + p2) / (s1 + s2), may be negative
+                      2 - 2 * (1 / (s1 * s1 * s1) + 1 / (s2 * s2 * s2)) / (s1 + s2),
+                      // shear mode: (p1 - p2) / (s1 - s2) in closed form, finite at s1 = s2
+                      2 + 2 * (s1 * s1 + s1 * s2 + s2 * s2) / (s1 * s1 * s1 * s2 * s2 * s2)};
+  hess.setZero();
+  for (int k = 0; k < 4; ++k) {
+    const double l = project ? std::max(lambda[k], 0.0) : lambda[k];
+    hess += l * q[k] * q[k].transpose();
+  }
+}
+
+/// d vec(J) / d (x0, y0, x1, y1, x2, y2) for J = [u1 - u0, u2 - u0] M.
+inline Eigen::Matrix<double, 4, 6> jacobian_derivative(const Eigen::Matrix2d& M) {
+  Eigen::Matrix<double, 4, 6> B = Eigen::Matrix<double, 4, 6>::Zero();
+  for (int b = 0; b < 2; ++b) {
+    const double g1 = M(0, b), g2 = M(1, b), g0 = -g1 - g2;
+    for (int a = 0; a < 2; ++a) {
+      B(2 * a + b, 0 + a) = g0;
+      B(2 * a + b, 2 + a) = g1;
+      B(2 * a + b, 4 + a) = g2;
+    }
+  }
+  return B;
+}
+
+} // namespace zipit::detail

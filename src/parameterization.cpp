@@ -1,0 +1,430 @@
+#include "zipit/parameterization.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/SparseCholesky>
+#ifdef ZIPIT_HAVE_CHOLMOD
+#include <Eigen/CholmodSupport>
+#endif
+
+#include <CGAL/boost/graph/helpers.h>
+
+#include "zipit/detail/symmetric_dirichlet_kernel.hpp"
+#include "zipit/error.hpp"
+#include "zipit/symmetric_dirichlet.hpp"
+
+namespace zipit {
+
+void ParamOptions::validate() const {
+  if (max_iterations < 0) throw Error("parameterization: max_iterations must be >= 0");
+  if (!(relative_tolerance > 0)) throw Error("parameterization: relative_tolerance must be positive");
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+double distance(const Mesh& m, Vertex a, Vertex b) { return std::sqrt(CGAL::squared_distance(m.point(a), m.point(b))); }
+
+// Cumulative arc length along a cut-mesh vertex path, normalized to [0, 1].
+std::vector<double> arc_fractions(const Mesh& m, const std::vector<Vertex>& path) {
+  std::vector<double> s(path.size(), 0.0);
+  for (std::size_t k = 1; k < path.size(); ++k) s[k] = s[k - 1] + distance(m, path[k - 1], path[k]);
+  for (double& x : s) x /= s.back();
+  return s;
+}
+
+// Uniform Tutte embedding of one cut cylinder onto the rectangle [0, l] x [0, h] with the seam
+// periodic: the two copies of an inner seam vertex share one unknown, offset by (l, 0).
+void tutte_cylinder(const Cylinder& c, double l, double h, bool uniform_far, Eigen::Ref<Eigen::VectorXd> X) {
+  const Mesh& m = c.cut.mesh;
+  const std::size_t nv = m.number_of_vertices();
+  std::vector<Eigen::Vector2d> fixed(nv);
+  std::vector<char> is_fixed(nv, 0);
+  std::vector<Eigen::Index> rep(nv, -1);   // unknown index of the vertex (a copies share b's)
+  std::vector<double> shift(nv, 0.0);      // x offset of the vertex relative to its unknown
+  const auto open_s = arc_fractions(m, c.cut.open_loop);
+  for (std::size_t k = 0; k < c.cut.open_loop.size(); ++k) {
+    fixed[c.cut.open_loop[k].idx()] = {l * open_s[k], 0.0};
+    is_fixed[c.cut.open_loop[k].idx()] = 1;
+  }
+  const auto far_s = arc_fractions(m, c.cut.far_loop);
+  const std::size_t far_edges = c.cut.far_loop.size() - 1;
+  for (std::size_t k = 0; k < c.cut.far_loop.size(); ++k) {
+    // Transition loops get edges of one common length so the Int rows hold.
+    const double t = uniform_far ? double(k) / double(far_edges) : far_s[k];
+    fixed[c.cut.far_loop[k].idx()] = {l * (1.0 - t), h};
+    is_fixed[c.cut.far_loop[k].idx()] = 1;
+  }
+  Eigen::Index unknowns = 0;
+  for (std::size_t j = 0; j < c.cut.seam_b.size(); ++j) {
+    const Vertex b = c.cut.seam_b[j], a = c.cut.seam_a[j];
+    if (is_fixed[b.idx()]) continue;
+    rep[b.idx()] = rep[a.idx()] = unknowns++;
+    shift[a.idx()] = l;
+  }
+  for (Vertex v : m.vertices()) {
+    if (!is_fixed[v.idx()] && rep[v.idx()] < 0) rep[v.idx()] = unknowns++;
+  }
+  std::vector<Eigen::Triplet<double>> triplets;
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(unknowns, 2);
+  for (Vertex v : m.vertices()) {
+    if (is_fixed[v.idx()]) continue;
+    const Eigen::Index row = rep[v.idx()];
+    for (Vertex w : CGAL::vertices_around_target(m.halfedge(v), m)) {
+      // (X_w + shift_w) - (X_v + shift_v) summed to zero.
+      triplets.emplace_back(row, row, 1.0); // the negated (positive definite) Laplacian
+      rhs(row, 0) -= shift[v.idx()];
+      if (is_fixed[w.idx()]) {
+        rhs.row(row) += fixed[w.idx()].transpose();
+      } else {
+        triplets.emplace_back(row, rep[w.idx()], -1.0);
+        rhs(row, 0) += shift[w.idx()];
+      }
+    }
+  }
+  Eigen::MatrixXd sol(unknowns, 2);
+  if (unknowns > 0) {
+    Eigen::SparseMatrix<double> A(unknowns, unknowns);
+    A.setFromTriplets(triplets.begin(), triplets.end());
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(A); // symmetric: seam edges count on both sides
+    if (ldlt.info() != Eigen::Success) throw std::runtime_error("parameterization: Tutte system is singular");
+    sol = ldlt.solve(rhs);
+  }
+  for (Vertex v : m.vertices()) {
+    Eigen::Vector2d p = is_fixed[v.idx()] ? fixed[v.idx()]
+                                          : Eigen::Vector2d(sol(rep[v.idx()], 0) + shift[v.idx()], sol(rep[v.idx()], 1));
+    X.segment<2>(2 * Eigen::Index(v.idx())) = p;
+  }
+}
+
+RestTriangles rest_of(const Decomposition& d, const UvLayout& layout) {
+  RestTriangles rest;
+  for (const Cylinder& c : d.cylinders) append_rest_triangles(c.cut.mesh, Eigen::Index(layout.offset[c.label]), rest);
+  return rest;
+}
+
+// Sum of A|J|^2 and A|J^-1|^2: scaling X by s changes the energy to s^2 a + s^-2 b.
+std::pair<double, double> scale_terms(const RestTriangles& rest, const Eigen::VectorXd& X) {
+  double a = 0, b = 0;
+  for (std::size_t t = 0; t < rest.area.size(); ++t) {
+    const Eigen::Matrix2d J = triangle_jacobian(rest, t, X);
+    const double det = J.determinant();
+    a += rest.area[t] * J.squaredNorm();
+    b += rest.area[t] * J.squaredNorm() / (det * det);
+  }
+  return {a, b};
+}
+
+// The reduced Hessian N^T H N (lower triangle) with a fixed pattern and a precomputed map from
+// each triangle's local 6x6 entries to its values, so every iteration only adds numbers.
+class ReducedAssembler {
+public:
+  ReducedAssembler(const RestTriangles& rest, const Eigen::SparseMatrix<double>& N) : rest_(rest) {
+    const Eigen::SparseMatrix<double, Eigen::RowMajor> Nr = N;
+    rows_.resize(std::size_t(Nr.rows()));
+    for (Eigen::Index i = 0; i < Nr.rows(); ++i) {
+      for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(Nr, i); it; ++it) {
+        rows_[std::size_t(i)].push_back({int(it.col()), it.value()});
+      }
+    }
+    std::vector<Eigen::Triplet<double>> pattern;
+    pattern.reserve(21 * rest.area.size());
+    for_each_term([&](std::size_t, int, int a, int b, double) { pattern.emplace_back(a, b, 0.0); });
+    H_.resize(N.cols(), N.cols());
+    H_.setFromTriplets(pattern.begin(), pattern.end());
+    H_.makeCompressed();
+    std::vector<Eigen::Triplet<double>>().swap(pattern);
+    simple_.assign(rest.area.size(), {});
+    for (auto& s : simple_) s.fill(-1);
+    for_each_term([&](std::size_t t, int rs, int a, int b, double factor) {
+      const int index = value_index(a, b);
+      const int r = rs / 6, s = rs % 6;
+      if (factor == 1.0 && simple(t, r) && simple(t, s)) simple_[t][std::size_t(rs)] = index;
+      else extra_.push_back({int(t), rs, index, factor});
+    });
+    diagonal_.resize(std::size_t(H_.cols()));
+    for (Eigen::Index j = 0; j < H_.cols(); ++j) diagonal_[std::size_t(j)] = value_index(int(j), int(j));
+  }
+
+  Eigen::SparseMatrix<double>& hessian() { return H_; }
+
+  /// Adds one triangle's local Hessian (6x6, variables x0 y0 x1 y1 x2 y2).
+  void clear() { std::fill(H_.valuePtr(), H_.valuePtr() + H_.nonZeros(), 0.0); }
+  void add(std::size_t t, const Eigen::Matrix<double, 6, 6>& local) {
+    double* values = H_.valuePtr();
+    for (int rs = 0; rs < 36; ++rs) {
+      const int index = simple_[t][std::size_t(rs)];
+      if (index >= 0) values[index] += local(rs / 6, rs % 6);
+    }
+  }
+  void add_extra(const std::vector<Eigen::Matrix<double, 6, 6>>& locals_of_extra_triangles,
+                 const std::vector<int>& slot_of_triangle) {
+    double* values = H_.valuePtr();
+    for (const Extra& e : extra_) {
+      values[e.value] += e.factor * locals_of_extra_triangles[std::size_t(slot_of_triangle[std::size_t(e.triangle)])](e.rs / 6, e.rs % 6);
+    }
+  }
+  void add_to_diagonal(double mu) {
+    for (int index : diagonal_) H_.valuePtr()[index] += mu;
+  }
+  double mean_diagonal() const {
+    double s = 0;
+    for (int index : diagonal_) s += H_.valuePtr()[index];
+    return diagonal_.empty() ? 1.0 : s / double(diagonal_.size());
+  }
+  /// Triangles that need add_extra (some variable not a plain free variable).
+  std::vector<int> extra_triangles() const {
+    std::vector<int> t;
+    for (const Extra& e : extra_) t.push_back(e.triangle);
+    std::sort(t.begin(), t.end());
+    t.erase(std::unique(t.begin(), t.end()), t.end());
+    return t;
+  }
+
+private:
+  struct Extra {
+    int triangle, rs, value;
+    double factor;
+  };
+  Eigen::Index var(std::size_t t, int local) const { return 2 * rest_.corners[t][std::size_t(local / 2)] + local % 2; }
+  bool simple(std::size_t t, int local) const {
+    const auto& row = rows_[std::size_t(var(t, local))];
+    return row.size() == 1 && row[0].second == 1.0;
+  }
+  template <class F> void for_each_term(F&& f) const {
+    for (std::size_t t = 0; t < rest_.area.size(); ++t) {
+      for (int r = 0; r < 6; ++r) {
+        for (int s = 0; s < 6; ++s) {
+          for (auto [a, ca] : rows_[std::size_t(var(t, r))]) {
+            for (auto [b, cb] : rows_[std::size_t(var(t, s))]) {
+              if (a >= b) f(t, 6 * r + s, a, b, ca * cb);
+            }
+          }
+        }
+      }
+    }
+  }
+  int value_index(int row, int col) const {
+    const int* begin = H_.innerIndexPtr() + H_.outerIndexPtr()[col];
+    const int* end = H_.innerIndexPtr() + H_.outerIndexPtr()[col + 1];
+    return int(std::lower_bound(begin, end, row) - H_.innerIndexPtr());
+  }
+
+  const RestTriangles& rest_;
+  std::vector<std::vector<std::pair<int, double>>> rows_;
+  Eigen::SparseMatrix<double> H_;
+  std::vector<std::array<int, 36>> simple_;
+  std::vector<Extra> extra_;
+  std::vector<int> diagonal_;
+};
+
+class CholeskySolver {
+public:
+  const char* name() const {
+#ifdef ZIPIT_HAVE_CHOLMOD
+    return "cholmod";
+#else
+    return "eigen-simplicial-ldlt";
+#endif
+  }
+  void analyze(const Eigen::SparseMatrix<double>& H) { solver_.analyzePattern(H); }
+  bool factorize(const Eigen::SparseMatrix<double>& H) {
+    solver_.factorize(H);
+    return solver_.info() == Eigen::Success;
+  }
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) { return solver_.solve(b); }
+
+private:
+#ifdef ZIPIT_HAVE_CHOLMOD
+  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver_;
+#else
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver_;
+#endif
+};
+
+} // namespace
+
+Eigen::VectorXd initial_parameterization(const Decomposition& d, const UvLayout& layout) {
+  // One edge length for every transition loop, so both copies of an interface edge match.
+  double transition_length = 0;
+  std::size_t transition_edges = 0;
+  for (const Cylinder& c : d.cylinders) {
+    if (c.far_loop.kind == LoopKind::transition) {
+      transition_length += c.far_loop.length;
+      transition_edges += c.far_loop.halfedges.size();
+    }
+  }
+  const double delta = transition_edges ? transition_length / double(transition_edges) : 0.0;
+  Eigen::VectorXd X(2 * Eigen::Index(layout.vertex_count()));
+  for (const Cylinder& c : d.cylinders) {
+    const bool transition = c.far_loop.kind == LoopKind::transition;
+    const double l = transition ? delta * double(c.far_loop.halfedges.size())
+                                : 0.5 * (c.open_loop.length + c.far_loop.length);
+    const Eigen::Index begin = 2 * Eigen::Index(layout.offset[c.label]);
+    const Eigen::Index size = 2 * Eigen::Index(c.cut.mesh.number_of_vertices());
+    tutte_cylinder(c, l, c.seam_length, transition, X.segment(begin, size));
+  }
+  // The uniform scale s minimizing s^2 a + s^-2 b: s^4 = b / a.
+  const RestTriangles rest = rest_of(d, layout);
+  const auto [a, b] = scale_terms(rest, X);
+  X *= std::pow(b / a, 0.25);
+  return X;
+}
+
+Parameterization parameterize(const Mesh& mesh, const Decomposition& d, const ParamOptions& options) {
+  options.validate();
+  for (const Cylinder& c : d.cylinders) {
+    if (c.cut.mesh.number_of_faces() == 0) {
+      throw Error("parameterization needs the cut cylinders: decompose with build_cut_meshes = true");
+    }
+  }
+  Parameterization result;
+  result.solver = options.solver == ParamSolver::newton ? "newton" : "slim";
+
+  auto clock = Clock::now();
+  const ConstraintSystem system = build_constraints(mesh, d);
+  const ReducedBasis basis = eliminate(system);
+  const Eigen::SparseMatrix<double>& N = basis.N;
+  result.layout = system.layout;
+  result.constraint_rows = system.rows.size();
+  result.redundant_rows = basis.redundant_rows;
+  result.free_variables = basis.free_variables.size();
+  result.seconds_elimination = since(clock);
+
+  clock = Clock::now();
+  Eigen::VectorXd X = initial_parameterization(d, system.layout);
+  const RestTriangles rest = rest_of(d, system.layout);
+  if (flipped_triangles(rest, X) > 0) throw std::logic_error("parameterization: the Tutte start has flipped triangles");
+  Eigen::VectorXd z(Eigen::Index(basis.free_variables.size()));
+  for (std::size_t j = 0; j < basis.free_variables.size(); ++j) z[Eigen::Index(j)] = X[Eigen::Index(basis.free_variables[j])];
+  X = N * z; // exactly feasible
+  result.seconds_init = since(clock);
+
+  clock = Clock::now();
+  ReducedAssembler assembler(rest, N);
+  CholeskySolver cholesky;
+  result.linear_solver = cholesky.name();
+  const std::vector<int> extra_triangles = assembler.extra_triangles();
+  std::vector<int> slot(rest.area.size(), -1);
+  for (std::size_t k = 0; k < extra_triangles.size(); ++k) slot[std::size_t(extra_triangles[k])] = int(k);
+  std::vector<Eigen::Matrix<double, 6, 6>> extra_locals(extra_triangles.size());
+  bool analyzed = false;
+
+  double E = symmetric_dirichlet_energy(rest, X);
+  result.initial_energy = E;
+  result.energy_history.push_back(E);
+  Eigen::VectorXd grad(X.size()), model_grad(X.size());
+  const double inv_area = 1.0 / rest.total_area;
+  for (int it = 0; it < options.max_iterations; ++it) {
+    // Assemble the true gradient and the model (projected Newton Hessian or SLIM proxy).
+    grad.setZero();
+    model_grad.setZero();
+    assembler.clear();
+    for (std::size_t t = 0; t < rest.area.size(); ++t) {
+      const Eigen::Matrix2d J = triangle_jacobian(rest, t, X);
+      const Eigen::Matrix<double, 4, 6> B = detail::jacobian_derivative(rest.inverse_edges[t]);
+      Eigen::Vector4d g;
+      Eigen::Matrix4d h;
+      detail::symmetric_dirichlet_derivatives(J, true, g, h);
+      const double w = rest.area[t] * inv_area;
+      const Eigen::Matrix<double, 6, 1> gl = w * B.transpose() * g;
+      Eigen::Matrix<double, 6, 6> hl;
+      Eigen::Matrix<double, 6, 1> ml = gl;
+      if (options.solver == ParamSolver::newton) {
+        hl = w * B.transpose() * h * B;
+      } else {
+        // SLIM proxy w |W (J - R)|^2 with W = U diag(w_i) U^T, w_i^2 = (s+1)(s^2+1)/s^3, R = U V^T.
+        const detail::Svd2 s = detail::svd2(J);
+        Eigen::Vector2d wi;
+        for (int k = 0; k < 2; ++k) {
+          const double sk = k == 0 ? s.s1 : s.s2;
+          wi[k] = std::sqrt((sk + 1) * (sk * sk + 1) / (sk * sk * sk));
+        }
+        const Eigen::Matrix2d W = s.U * wi.asDiagonal() * s.U.transpose();
+        const Eigen::Matrix2d WtW = W.transpose() * W;
+        const Eigen::Matrix2d R = s.U * s.V.transpose();
+        Eigen::Matrix4d hj = Eigen::Matrix4d::Zero();
+        for (int a = 0; a < 2; ++a)
+          for (int c = 0; c < 2; ++c)
+            for (int b = 0; b < 2; ++b) hj(2 * a + b, 2 * c + b) = 2 * WtW(a, c);
+        const Eigen::Matrix2d G = 2 * WtW * (J - R);
+        const Eigen::Vector4d gj(G(0, 0), G(0, 1), G(1, 0), G(1, 1));
+        hl = w * B.transpose() * hj * B;
+        ml = w * B.transpose() * gj;
+      }
+      for (int k = 0; k < 3; ++k) {
+        grad.segment<2>(2 * rest.corners[t][std::size_t(k)]) += gl.segment<2>(2 * k);
+        model_grad.segment<2>(2 * rest.corners[t][std::size_t(k)]) += ml.segment<2>(2 * k);
+      }
+      assembler.add(t, hl);
+      if (slot[t] >= 0) extra_locals[std::size_t(slot[t])] = hl;
+    }
+    assembler.add_extra(extra_locals, slot);
+    const Eigen::VectorXd gz = N.transpose() * model_grad;
+    if (gz.norm() < 1e-14) {
+      result.converged = true;
+      break;
+    }
+    // Tiny shift for the directions the projected Hessian may leave flat; grows if needed.
+    const double mu0 = 1e-10 * assembler.mean_diagonal();
+    assembler.add_to_diagonal(mu0);
+    if (!analyzed) {
+      cholesky.analyze(assembler.hessian());
+      analyzed = true;
+    }
+    double mu = mu0;
+    while (!cholesky.factorize(assembler.hessian())) {
+      assembler.add_to_diagonal(mu * 99);
+      mu *= 100;
+      if (mu > 1e6 * assembler.mean_diagonal()) throw std::runtime_error("parameterization: Hessian factorization failed");
+    }
+    const Eigen::VectorXd dX = N * cholesky.solve(-gz);
+    const double slope = grad.dot(dX);
+    if (!(slope < 0)) {
+      result.converged = true; // no descent direction left: at a minimum to round-off
+      break;
+    }
+    double alpha = std::min(1.0, 0.9 * max_flip_free_step(rest, X, dX));
+    double E_new = symmetric_dirichlet_energy(rest, X + alpha * dX);
+    while (E_new > E + 1e-4 * alpha * slope && alpha > 1e-14) {
+      alpha *= 0.5;
+      E_new = symmetric_dirichlet_energy(rest, X + alpha * dX);
+    }
+    if (!(E_new < E)) {
+      result.converged = true;
+      break;
+    }
+    X += alpha * dX;
+    result.iterations = it + 1;
+    result.energy_history.push_back(E_new);
+    if (options.progress) options.progress({it + 1, E_new});
+    const bool small = (E - E_new) < options.relative_tolerance * E;
+    E = E_new;
+    if (small) {
+      result.converged = true;
+      break;
+    }
+  }
+  result.seconds_solve = since(clock);
+
+  result.X = X;
+  result.energy = E;
+  result.flipped = flipped_triangles(rest, X);
+  result.constraint_residual = (system.matrix() * X).cwiseAbs().maxCoeff();
+  for (const Cylinder& c : d.cylinders) {
+    CylinderParam p;
+    const std::size_t base = system.layout.offset[c.label];
+    for (std::size_t v = 0; v < c.cut.mesh.number_of_vertices(); ++v) p.uv.push_back(X.segment<2>(2 * Eigen::Index(base + v)));
+    p.width = p.uv[c.cut.seam_a[0].idx()].x() - p.uv[c.cut.seam_b[0].idx()].x();
+    p.height = p.uv[c.cut.far_loop[0].idx()].y() - p.uv[c.cut.open_loop[0].idx()].y();
+    result.cylinders.push_back(std::move(p));
+  }
+  return result;
+}
+
+} // namespace zipit
