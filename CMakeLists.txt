@@ -41,6 +41,22 @@ target_include_directories(zipit PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(zipit PUBLIC Eigen3::Eigen CGAL::CGAL)
+
+# SuiteSparse CHOLMOD, when found, factorizes the parameterization's Hessians faster than
+# Eigen's simplicial LDLT; the report says which one ran.
+option(ZIPIT_WITH_CHOLMOD "Use SuiteSparse CHOLMOD for sparse Cholesky when found" ON)
+if(ZIPIT_WITH_CHOLMOD)
+  find_path(ZIPIT_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+  find_library(ZIPIT_CHOLMOD_LIBRARY cholmod)
+  if(ZIPIT_CHOLMOD_INCLUDE_DIR AND ZIPIT_CHOLMOD_LIBRARY)
+    message(STATUS "zipit: using CHOLMOD (${ZIPIT_CHOLMOD_LIBRARY})")
+    target_compile_definitions(zipit PRIVATE ZIPIT_HAVE_CHOLMOD)
+    target_include_directories(zipit PRIVATE ${ZIPIT_CHOLMOD_INCLUDE_DIR})
+    target_link_libraries(zipit PRIVATE ${ZIPIT_CHOLMOD_LIBRARY})
+  else()
+    message(STATUS "zipit: CHOLMOD not found, using Eigen's SimplicialLDLT")
+  endif()
+endif()
 zipit_target_warnings(zipit)
 
 if(ZIPIT_BUILD_CLI)

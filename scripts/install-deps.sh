@@ -12,6 +12,7 @@ packages=(
   libcli11-dev       # command-line parsing for the zipit program
   nlohmann-json3-dev # report.json writer
   libsuitesparse-dev # optional CHOLMOD solver (faster sparse Cholesky)
+  libopenblas0-serial # single-threaded optimized BLAS for CHOLMOD supernodal factorization
 )
 if [[ "${ZIPIT_WITH_FUZZ:-0}" == 1 ]]; then packages+=(clang libclang-rt-dev); fi
 

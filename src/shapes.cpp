@@ -27,7 +27,7 @@ struct ProfilePoint {
 // the z axis. A profile point with rho == 0 becomes a single pole vertex. Every other ring is
 // turned by half a segment so that triangles are near-equilateral. With `periodic`, the last
 // ring connects back to the first (the profile must then have an even number of points).
-Mesh revolve(const std::vector<ProfilePoint>& profile, int segments, bool periodic) {
+Mesh revolve(const std::vector<ProfilePoint>& profile, int segments, bool periodic, bool staggered = true) {
   PolygonSoup soup;
   const int rings = int(profile.size());
   std::vector<std::size_t> first(rings);
@@ -39,7 +39,7 @@ Mesh revolve(const std::vector<ProfilePoint>& profile, int segments, bool period
       soup.points.emplace_back(0.0, 0.0, profile[i].z);
       continue;
     }
-    const double shift = 0.5 * (i % 2);
+    const double shift = staggered ? 0.5 * (i % 2) : 0.0;
     for (int j = 0; j < segments; ++j) {
       const double theta = 2 * pi * (j + shift) / segments;
       soup.points.emplace_back(profile[i].rho * std::cos(theta), profile[i].rho * std::sin(theta),
@@ -56,6 +56,9 @@ Mesh revolve(const std::vector<ProfilePoint>& profile, int segments, bool period
         soup.polygons.push_back({first[i], at(k, j + 1), at(k, j)});
       } else if (pole[k]) {
         soup.polygons.push_back({at(i, j), at(i, j + 1), first[k]});
+      } else if (!staggered) { // aligned rings: split each quad along one diagonal
+        soup.polygons.push_back({at(i, j), at(i, j + 1), at(k, j + 1)});
+        soup.polygons.push_back({at(i, j), at(k, j + 1), at(k, j)});
       } else if (i % 2 == 0) { // ring k is turned by +1/2 relative to ring i
         soup.polygons.push_back({at(i, j), at(i, j + 1), at(k, j)});
         soup.polygons.push_back({at(i, j + 1), at(k, j + 1), at(k, j)});
@@ -81,7 +84,7 @@ Mesh make_tube(const TubeOptions& o) {
   const int bands = o.rings ? o.rings - 1 : equilateral_rings(o.length, 2 * pi * o.radius / o.segments);
   std::vector<ProfilePoint> profile;
   for (int i = 0; i <= bands; ++i) profile.push_back({o.radius, o.length * i / bands});
-  return revolve(profile, o.segments, false);
+  return revolve(profile, o.segments, false, o.staggered);
 }
 
 Mesh make_capsule(const CapsuleOptions& o) {

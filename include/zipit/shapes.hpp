@@ -14,6 +14,9 @@ struct TubeOptions {
   double length = 4.0;
   int segments = 32; ///< vertices around the tube (>= 3)
   int rings = 0;     ///< vertex rings along the tube (>= 2); 0 picks near-equilateral triangles
+  /// Turn every other ring by half a segment (near-equilateral triangles). Off: rings aligned,
+  /// quads split into two triangles, so the tube is exactly developable (isometric to a rectangle).
+  bool staggered = true;
 };
 Mesh make_tube(const TubeOptions& options = {});
 

@@ -1,0 +1,178 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/SparseQR>
+
+#include "zipit/auto_decompose.hpp"
+#include "zipit/constraints.hpp"
+#include "zipit/decomposition.hpp"
+#include "zipit/detail/symmetric_dirichlet_kernel.hpp"
+#include "zipit/parameterization.hpp"
+#include "zipit/shapes.hpp"
+#include "zipit/symmetric_dirichlet.hpp"
+
+using namespace zipit;
+constexpr double pi = 3.14159265358979323846;
+
+namespace {
+
+Eigen::Index rank_of(const Eigen::SparseMatrix<double>& A) {
+  Eigen::SparseQR<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> qr;
+  qr.setPivotThreshold(1e-9);
+  qr.compute(A);
+  return qr.rank();
+}
+
+double kernel_energy(const Eigen::Matrix2d& J) { return J.squaredNorm() * (1 + 1 / std::pow(J.determinant(), 2)); }
+
+} // namespace
+
+TEST_CASE("constraints: C N = 0, N has full rank and the free count is 2n - rank C", "[constraints]") {
+  TShapeOptions o;
+  o.resolution = 6;
+  const TShape tee = make_t_shape(o);
+  const Mesh tube = make_tube({1.0, 3.0, 12});
+  for (int which = 0; which < 2; ++which) {
+    const Mesh& mesh = which ? tee.mesh : tube;
+    const Decomposition d = decompose(mesh, which ? tee.labels : std::vector<int>(tube.number_of_faces(), 0));
+    const ConstraintSystem system = build_constraints(mesh, d);
+    const ReducedBasis basis = eliminate(system);
+    const Eigen::SparseMatrix<double> C = system.matrix();
+    INFO((which ? "T shape" : "tube"));
+    CHECK((C * basis.N).norm() < 1e-12);
+    CHECK(rank_of(basis.N) == basis.N.cols());
+    CHECK(Eigen::Index(basis.free_variables.size()) == C.cols() - rank_of(C));
+    CHECK(basis.free_variables.size() == std::size_t(C.cols()) - (system.rows.size() - basis.redundant_rows));
+    if (!which) {
+      // Lone tube: 2 per cut vertex, minus 2 per seam edge (Cyl), one per loop edge (Str),
+      // 2 for the gauge, plus the one Str row that Cyl and the other loop already imply.
+      const CutCylinder& cut = d.cylinders[0].cut;
+      const std::size_t expected = 2 * cut.mesh.number_of_vertices() - 2 * (cut.seam_a.size() - 1) -
+                                   (cut.open_loop.size() - 1) - (cut.far_loop.size() - 1) - 2 + 1;
+      CHECK(basis.free_variables.size() == expected);
+    }
+  }
+}
+
+TEST_CASE("symmetric dirichlet: gradient and Hessian match finite differences", "[param]") {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-0.6, 0.6);
+  for (int trial = 0; trial < 20; ++trial) {
+    Eigen::Matrix2d J;
+    J << 1 + u(rng), u(rng), u(rng), 1 + u(rng);
+    if (J.determinant() < 0.2) continue;
+    Eigen::Vector4d g;
+    Eigen::Matrix4d H, Hp;
+    detail::symmetric_dirichlet_derivatives(J, false, g, H);
+    detail::symmetric_dirichlet_derivatives(J, true, g, Hp);
+    const double h = 1e-6;
+    for (int k = 0; k < 4; ++k) {
+      Eigen::Matrix2d Jp = J, Jm = J;
+      Jp(k / 2, k % 2) += h;
+      Jm(k / 2, k % 2) -= h;
+      REQUIRE(g[k] == Approx((kernel_energy(Jp) - kernel_energy(Jm)) / (2 * h)).epsilon(1e-6).margin(1e-7));
+      Eigen::Vector4d gp, gm;
+      Eigen::Matrix4d unused;
+      detail::symmetric_dirichlet_derivatives(Jp, false, gp, unused);
+      detail::symmetric_dirichlet_derivatives(Jm, false, gm, unused);
+      const Eigen::Vector4d column = (gp - gm) / (2 * h);
+      for (int r = 0; r < 4; ++r) REQUIRE(H(r, k) == Approx(column[r]).epsilon(1e-5).margin(1e-6));
+    }
+    // The projected Hessian is positive semi-definite.
+    REQUIRE(Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d>(Hp).eigenvalues().minCoeff() > -1e-9);
+  }
+  // d vec(J) / d uv matches a finite difference of the Jacobian.
+  const Mesh tube = make_tube({1.0, 1.0, 6});
+  RestTriangles rest;
+  append_rest_triangles(tube, 0, rest);
+  Eigen::VectorXd X = Eigen::VectorXd::Random(2 * Eigen::Index(tube.number_of_vertices()));
+  const Eigen::Matrix<double, 4, 6> B = detail::jacobian_derivative(rest.inverse_edges[0]);
+  for (int local = 0; local < 6; ++local) {
+    Eigen::VectorXd Xp = X;
+    Xp[2 * rest.corners[0][std::size_t(local / 2)] + local % 2] += 1.0;
+    const Eigen::Matrix2d dJ = triangle_jacobian(rest, 0, Xp) - triangle_jacobian(rest, 0, X);
+    for (int k = 0; k < 4; ++k) REQUIRE(dJ(k / 2, k % 2) == Approx(B(k, local)).margin(1e-12));
+  }
+}
+
+TEST_CASE("parameterization: a developable tube unrolls to an isometry", "[param]") {
+  TubeOptions o{1.3, 3.7, 24, 12, false};
+  const Mesh tube = make_tube(o);
+  const Decomposition d = decompose(tube, std::vector<int>(tube.number_of_faces(), 0));
+  for (ParamSolver solver : {ParamSolver::newton, ParamSolver::slim}) {
+    ParamOptions options;
+    options.solver = solver;
+    options.relative_tolerance = 1e-12;
+    const Parameterization p = parameterize(tube, d, options);
+    INFO(p.solver);
+    CHECK(p.energy == Approx(4.0).margin(1e-6));
+    const double perimeter = 2 * o.segments * o.radius * std::sin(pi / o.segments);
+    CHECK(p.cylinders[0].width == Approx(perimeter).epsilon(1e-6));
+    CHECK(p.cylinders[0].height == Approx(o.length).epsilon(1e-6));
+    CHECK(p.flipped == 0);
+    CHECK(p.constraint_residual < 1e-9);
+  }
+}
+
+TEST_CASE("parameterization: the T is seamless, straight and flip-free at every iteration", "[param]") {
+  for (ParamSolver solver : {ParamSolver::newton, ParamSolver::slim}) {
+    ParamOptions options;
+    options.solver = solver;
+    std::vector<double> seen;
+    options.progress = [&](const ParamProgress& p) { seen.push_back(p.energy); };
+    TShapeOptions to;
+    to.resolution = 10;
+    const TShape tee = make_t_shape(to);
+    const Decomposition dt = decompose(tee.mesh, tee.labels);
+    const Parameterization p = parameterize(tee.mesh, dt, options);
+    INFO(p.solver);
+    REQUIRE(p.converged);
+    REQUIRE(p.flipped == 0);
+    REQUIRE(p.energy < p.initial_energy);
+    REQUIRE(seen.size() == std::size_t(p.iterations));
+    // Every iterate has finite energy, i.e. no flipped triangle, and the energy never increases.
+    for (std::size_t k = 1; k < p.energy_history.size(); ++k) {
+      REQUIRE(std::isfinite(p.energy_history[k]));
+      REQUIRE(p.energy_history[k] <= p.energy_history[k - 1]);
+    }
+    const double scale = p.cylinders[0].width;
+    auto uv = [&](int c, Vertex v) { return p.X.segment<2>(2 * Eigen::Index(p.layout.offset[c] + v.idx())); };
+    // Open and far loops are horizontal.
+    for (const Cylinder& c : dt.cylinders) {
+      for (const auto* loop : {&c.cut.open_loop, &c.cut.far_loop}) {
+        for (Vertex v : *loop) REQUIRE(uv(c.label, v).y() == Approx(uv(c.label, loop->front()).y()).margin(1e-9 * scale));
+      }
+      REQUIRE(p.cylinders[c.label].height > 0);
+    }
+    // The two copies of every interface edge are related by a rotation by pi: opposite vectors.
+    for (const Interface& arc : dt.interfaces) {
+      const Cylinder &P = dt.cylinders[arc.cylinder_a], &Q = dt.cylinders[arc.cylinder_b];
+      auto cut_vertex = [](const Cylinder& c, Vertex surface) {
+        for (Vertex v : c.cut.far_loop) if (c.cut.surface_vertex[v.idx()] == surface) return v;
+        return Mesh::null_vertex();
+      };
+      for (Halfedge h : arc.halfedges) {
+        const Vertex s = tee.mesh.source(h), t = tee.mesh.target(h);
+        if (s == P.seam.back() || t == P.seam.back() || s == Q.seam.back() || t == Q.seam.back()) continue; // two copies
+        const Eigen::Vector2d dp = uv(P.label, cut_vertex(P, t)) - uv(P.label, cut_vertex(P, s));
+        const Eigen::Vector2d dq = uv(Q.label, cut_vertex(Q, t)) - uv(Q.label, cut_vertex(Q, s));
+        REQUIRE((dp + dq).norm() < 1e-9 * scale);
+        REQUIRE(dp.norm() > 1e-6 * scale);
+      }
+    }
+    CHECK(p.constraint_residual < 1e-9 * scale);
+  }
+}
+
+TEST_CASE("parameterization: an auto-decomposed capsule parameterizes flip-free", "[param]") {
+  const Mesh capsule = make_capsule({1.0, 4.0, 24});
+  const AutoDecomposition a = auto_decompose(capsule, 3);
+  const Parameterization p = parameterize(capsule, a.decomposition);
+  CHECK(p.flipped == 0);
+  CHECK(p.converged);
+  CHECK(p.energy < p.initial_energy);
+  CHECK(p.cylinders.size() == 3);
+}
