@@ -7,6 +7,7 @@
 #include <sstream>
 #include <system_error>
 
+#include "zipit/detail/atomic_file.hpp"
 #include "zipit/error.hpp"
 
 namespace zipit {
@@ -14,9 +15,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
+using detail::quoted;
+using detail::write_file_atomically;
+
 const char* const label_rule = "use -1 to remove a face, 0, 1, 2, ... for cylinders";
 
-std::string quoted(const fs::path& path) { return "'" + path.string() + "'"; }
 
 // Where label i came from, for messages: "SOURCE, line L" for files, "face i" for code.
 struct Origin {
@@ -73,33 +76,6 @@ int parse_label(const std::string& token, const std::string& source, std::size_t
   return value;
 }
 
-// Writes next to `path` first and renames, so a failed write leaves no half-written file.
-void write_file_atomically(const fs::path& path, const std::string& content, const std::string& what) {
-  const fs::path parent = path.parent_path();
-  std::error_code ec;
-  if (!parent.empty() && !fs::is_directory(parent, ec)) {
-    throw Error("cannot write " + what + " " + quoted(path) + ": folder " + quoted(parent) +
-                " does not exist");
-  }
-  fs::path tmp = path;
-  tmp += ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error("cannot write " + what + " " + quoted(path) + " (cannot create " + quoted(tmp) + ")");
-    out.write(content.data(), std::streamsize(content.size()));
-    out.close();
-    if (!out) {
-      fs::remove(tmp, ec);
-      throw Error("failed while writing " + what + " " + quoted(path) + " (disk full?)");
-    }
-  }
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(tmp, ignored);
-    throw Error("cannot write " + what + " " + quoted(path) + ": " + ec.message());
-  }
-}
 
 } // namespace
 

@@ -11,6 +11,7 @@
 #include <CGAL/IO/PLY.h>
 #include <CGAL/IO/STL.h>
 
+#include "zipit/detail/atomic_file.hpp"
 #include "zipit/error.hpp"
 
 namespace zipit {
@@ -18,7 +19,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string quoted(const fs::path& path) { return "'" + path.string() + "'"; }
+using detail::quoted;
 
 const char* format_name(MeshFormat format) {
   switch (format) {

@@ -13,6 +13,8 @@
 #include <CGAL/boost/graph/iterator.h>
 #include <Eigen/Geometry>
 
+#include "zipit/detail/atomic_file.hpp"
+#include "zipit/detail/svg_text.hpp"
 #include "zipit/error.hpp"
 
 namespace zipit {
@@ -21,48 +23,21 @@ using Eigen::Vector3d;
 
 namespace {
 
-std::string quoted(const fs::path& path) { return "'" + path.string() + "'"; }
+using detail::hex;
+using detail::num;
+using detail::quoted;
+using detail::scaled;
+using detail::text_width;
+using detail::xml_escape;
+using detail::write_file_atomically;
+
 
 Vector3d to_eigen(const Point_3& p) { return {p.x(), p.y(), p.z()}; }
 
-// Fixed 2 decimals, locale-independent, and never "-0.00": output bytes depend only on the input.
-std::string num(double v) {
-  double r = std::round(v * 100) / 100;
-  if (r == 0) r = 0;
-  char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof buf, r, std::chars_format::fixed, 2);
-  return std::string(buf, res.ptr);
-}
 
-std::string hex(const Rgb& c) {
-  char buf[8];
-  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", c.r, c.g, c.b);
-  return buf;
-}
 
-Rgb scaled(const Rgb& c, double factor) {
-  auto s = [&](unsigned char v) {
-    return static_cast<unsigned char>(std::clamp(std::lround(v * factor), 0L, 255L));
-  };
-  return {s(c.r), s(c.g), s(c.b)};
-}
 
-std::string xml_escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-    case '&': out += "&amp;"; break;
-    case '<': out += "&lt;"; break;
-    case '>': out += "&gt;"; break;
-    case '"': out += "&quot;"; break;
-    default: out += c;
-    }
-  }
-  return out;
-}
 
-// Rough width of sans-serif text, enough to size boxes and the legend column.
-double text_width(const std::string& text, double font_px) { return 0.6 * font_px * double(text.size()); }
 
 constexpr double caption_px = 20, font_px = 13, title_px = 16, pad_px = 12, row_px = 20;
 
@@ -119,33 +94,6 @@ void check_mesh_colors(const Mesh& mesh, std::size_t color_count) {
   }
 }
 
-// Writes next to `path` first and renames, so a failed write leaves no half-written file.
-void write_file_atomically(const fs::path& path, const std::string& content, const std::string& what) {
-  const fs::path parent = path.parent_path();
-  std::error_code ec;
-  if (!parent.empty() && !fs::is_directory(parent, ec)) {
-    throw Error("cannot write " + what + " " + quoted(path) + ": folder " + quoted(parent) +
-                " does not exist");
-  }
-  fs::path tmp = path;
-  tmp += ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error("cannot write " + what + " " + quoted(path) + " (cannot create " + quoted(tmp) + ")");
-    out.write(content.data(), std::streamsize(content.size()));
-    out.close();
-    if (!out) {
-      fs::remove(tmp, ec);
-      throw Error("failed while writing " + what + " " + quoted(path) + " (disk full?)");
-    }
-  }
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(tmp, ignored);
-    throw Error("cannot write " + what + " " + quoted(path) + ": " + ec.message());
-  }
-}
 
 void check_segmentation(const Mesh& mesh, const FaceLabels& labels) {
   if (mesh.has_garbage()) {

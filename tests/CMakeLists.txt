@@ -14,12 +14,17 @@ add_executable(zipit_tests
   test_decomposition.cpp
   test_auto_decompose.cpp
   test_cli.cpp
+  test_parameterization.cpp
+  test_param_view.cpp
+  test_cli_param.cpp
 )
 target_link_libraries(zipit_tests PRIVATE zipit::zipit Catch2::Catch2)
 zipit_target_warnings(zipit_tests)
 if(TARGET zipit_cli)
   target_compile_definitions(zipit_tests PRIVATE ZIPIT_CLI_PATH="$<TARGET_FILE:zipit_cli>")
   add_dependencies(zipit_tests zipit_cli)
+  find_package(nlohmann_json 3.9 REQUIRED) # the CLI tests read report.json
+  target_link_libraries(zipit_tests PRIVATE nlohmann_json::nlohmann_json)
 endif()
 
 # Real meshes from Debian's libcgal-demo, cached outside the source tree. The fetch runs as a

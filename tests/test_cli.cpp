@@ -7,6 +7,7 @@
 #include <sstream>
 #include <sys/wait.h>
 
+#include "cli_support.hpp"
 #include "test_support.hpp"
 #include "zipit/labels.hpp"
 #include "zipit/mesh_io.hpp"
@@ -15,27 +16,10 @@
 #ifdef ZIPIT_CLI_PATH // the program is built (ZIPIT_BUILD_CLI)
 
 using namespace zipit;
+using test::Run;
+using test::zipit_cli;
 using Catch::Matchers::Contains;
 
-namespace {
-
-struct Run {
-  int exit_code;
-  std::string err;
-};
-
-Run zipit_cli(const std::string& args, const test::ScratchDir& dir) {
-  const auto err_file = dir / "stderr.txt";
-  const std::string command = std::string(ZIPIT_CLI_PATH) + " " + args + " > " + (dir / "stdout.txt").string() +
-                              " 2> " + err_file.string();
-  const int status = std::system(command.c_str());
-  std::ifstream in(err_file);
-  std::stringstream err;
-  err << in.rdbuf();
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, err.str()};
-}
-
-} // namespace
 
 TEST_CASE("cli: decompose --auto writes labels, SVG and PLY that decompose again", "[cli]") {
   test::ScratchDir dir;

@@ -11,3 +11,4 @@
 #include "zipit/segmentation_view.hpp"
 #include "zipit/decomposition.hpp"
 #include "zipit/auto_decompose.hpp"
+#include "zipit/param_view.hpp"

@@ -1,12 +1,16 @@
 // The zipit command-line program. Exit codes: 0 success, 2 bad input or options, 1 internal failure.
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <numeric>
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "report.hpp"
 #include "zipit/zipit.hpp"
 
 namespace fs = std::filesystem;
@@ -112,6 +116,169 @@ int run_shape(const std::string& name, int resolution, bool closed, const std::s
   return 0;
 }
 
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// An output folder filled all at once: files go into a hidden sibling folder first and are moved
+// into place by commit(). Until then (and when anything fails) the target is left as it was:
+// a new folder appears complete or not at all; in an existing one only the files written are
+// replaced. Folders created on the way to it are removed again if nothing was committed.
+class StagedOutputDir {
+public:
+  explicit StagedOutputDir(const fs::path& dir) {
+    try {
+      open(dir);
+    } catch (...) {
+      std::error_code ec;
+      if (!created_parent_.empty()) fs::remove_all(created_parent_, ec);
+      throw;
+    }
+  }
+  StagedOutputDir(const StagedOutputDir&) = delete;
+  StagedOutputDir& operator=(const StagedOutputDir&) = delete;
+  ~StagedOutputDir() {
+    std::error_code ec;
+    if (!staging_.empty()) fs::remove_all(staging_, ec);
+    if (!committed_ && !created_parent_.empty()) fs::remove_all(created_parent_, ec);
+  }
+
+  /// Where to write file `name` before commit().
+  fs::path file(const std::string& name) {
+    names_.push_back(name);
+    return staging_ / name;
+  }
+
+  /// Moves the written files into the target folder.
+  void commit() {
+    std::error_code ec;
+    if (!fs::exists(target_, ec)) {
+      fs::rename(staging_, target_, ec);
+      if (ec) fail("cannot create output folder '" + target_.string() + "': " + ec.message());
+    } else {
+      for (const std::string& name : names_) {
+        fs::rename(staging_ / name, target_ / name, ec);
+        if (ec) fail("cannot write '" + (target_ / name).string() + "': " + ec.message());
+      }
+      fs::remove_all(staging_, ec);
+    }
+    staging_.clear();
+    committed_ = true;
+  }
+
+private:
+  [[noreturn]] static void fail(const std::string& message) { throw zipit::Error(message); }
+
+  void open(const fs::path& dir) {
+    target_ = fs::absolute(dir).lexically_normal();
+    if (!target_.has_filename()) target_ = target_.parent_path(); // "out/" -> "out"
+    std::error_code ec;
+    const fs::file_status st = fs::status(target_, ec);
+    if (fs::exists(st) && !fs::is_directory(st)) {
+      fail("output folder '" + dir.string() + "' exists and is not a folder; choose another --out");
+    }
+    // Create missing parent folders, remembering the topmost one made so it can go again.
+    for (fs::path p = target_.parent_path(); !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
+      created_parent_ = p;
+      if (p == p.parent_path()) break;
+    }
+    if (!created_parent_.empty()) {
+      fs::create_directories(target_.parent_path(), ec);
+      if (ec) fail("cannot create folder '" + target_.parent_path().string() + "': " + ec.message());
+    }
+    staging_ = target_.parent_path() / ("." + target_.filename().string() + ".tmp-" + std::to_string(getpid()));
+    fs::remove_all(staging_, ec);
+    if (!fs::create_directory(staging_, ec) || ec) {
+      const fs::path failed = staging_;
+      staging_.clear();
+      fail("cannot write into '" + failed.parent_path().string() + "': " +
+           (ec ? ec.message() : std::string("cannot create a folder there")));
+    }
+  }
+
+  fs::path target_, staging_, created_parent_;
+  std::vector<std::string> names_;
+  bool committed_ = false;
+};
+
+void write_json_file(const fs::path& path, const json& value) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw zipit::Error("cannot write '" + path.string() + "'");
+  out << value.dump(2) << "\n";
+  out.close();
+  if (!out) throw zipit::Error("failed while writing '" + path.string() + "' (disk full?)");
+}
+
+int run_param(const std::string& mesh_path, int k, const std::string& labels_path,
+              const std::string& solver, const std::string& out_dir, bool quiet) {
+  if ((k > 0) == !labels_path.empty()) throw zipit::Error("param: give either --auto K or --labels FILE");
+  if (out_dir.empty()) throw zipit::Error("param: --out needs a folder name");
+  zipit::ParamOptions options;
+  options.solver = solver == "slim" ? zipit::ParamSolver::slim : zipit::ParamSolver::newton;
+  // Check the output folder before the work, so a wrong --out fails fast.
+  {
+    std::error_code ec;
+    const fs::file_status st = fs::status(out_dir, ec);
+    if (fs::exists(st) && !fs::is_directory(st)) {
+      throw zipit::Error("output folder '" + out_dir + "' exists and is not a folder; choose another --out");
+    }
+  }
+
+  const auto start = std::chrono::steady_clock::now();
+  const zipit::Mesh mesh = zipit::read_mesh(mesh_path).mesh;
+  const double seconds_read = seconds_since(start);
+  const auto start_decomposition = std::chrono::steady_clock::now();
+  zipit::Decomposition d;
+  if (k > 0) {
+    d = zipit::auto_decompose(mesh, k).decomposition;
+  } else {
+    d = zipit::decompose(mesh, zipit::read_labels(labels_path, mesh.number_of_faces()));
+  }
+  const double seconds_decomposition = seconds_since(start_decomposition);
+
+  const bool show_progress = !quiet && isatty(fileno(stderr));
+  if (show_progress) {
+    options.progress = [](const zipit::ParamProgress& p) {
+      std::fprintf(stderr, "\rparam: iteration %4d  energy %.6f", p.iteration, p.energy);
+      std::fflush(stderr);
+    };
+  }
+  const auto start_param = std::chrono::steady_clock::now();
+  zipit::Parameterization param;
+  try {
+    param = zipit::parameterize(mesh, d, options);
+  } catch (...) {
+    if (show_progress) std::fputc('\n', stderr);
+    throw;
+  }
+  if (show_progress) std::fputc('\n', stderr);
+  const double seconds_param = seconds_since(start_param);
+
+  std::vector<int> order(d.cylinders.size());
+  std::iota(order.begin(), order.end(), 0);
+  json report{{"input", zipit::cli::input_report(mesh)},
+              {"decomposition", zipit::cli::decomposition_report(d, order)},
+              {"param", zipit::cli::param_report(param)}};
+  report["input"]["file"] = fs::path(mesh_path).filename().string();
+
+  StagedOutputDir out(out_dir);
+  zipit::write_param_obj(out.file("param.obj"), d, param);
+  zipit::write_param_svg(out.file("param.svg"), d, param);
+  report["seconds"] = {{"read", seconds_read},
+                       {"decomposition", seconds_decomposition},
+                       {"param", seconds_param},
+                       {"total", seconds_since(start)}};
+  write_json_file(out.file("report.json"), report);
+  out.commit();
+  if (!quiet) {
+    std::cout << mesh_path << ": " << d.cylinders.size() << " cylinders, " << param.solver << " "
+              << param.iterations << " iterations, energy " << param.initial_energy << " -> "
+              << param.energy << ", " << param.flipped << " flipped\n"
+              << "wrote param.obj, param.svg, report.json into " << out_dir << "\n";
+  }
+  return 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -143,6 +310,20 @@ int main(int argc, char** argv) {
   decompose->add_option("-o,--output", decompose_out,
                         "labels file to write; LABELS.svg and LABELS.ply beside it show the regions");
 
+  std::string param_mesh, param_labels, param_solver = "newton", param_out = "zipit-out";
+  int param_k = 0;
+  bool param_quiet = false;
+  auto* param = app.add_subcommand("param", "Parameterize the cylinders; write param.obj, param.svg and report.json");
+  param->add_option("MESH", param_mesh, "mesh file")->required();
+  auto* param_labels_opt = param->add_option("--labels", param_labels, "labels file naming the cylinders");
+  param->add_option("--auto", param_k, "automatic decomposition into K cylinders")
+      ->check(CLI::Range(1, 1000))
+      ->excludes(param_labels_opt);
+  param->add_option("--solver", param_solver, "newton (default) or slim")
+      ->check(CLI::IsMember({"newton", "slim"}));
+  param->add_option("--out", param_out, "output folder (default zipit-out)");
+  param->add_flag("--quiet", param_quiet, "no progress display and no summary");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -155,6 +336,7 @@ int main(int argc, char** argv) {
     if (*info) return run_info(mesh_path, as_json);
     if (*shape) return run_shape(shape_name, resolution, closed, shape_out);
     if (*decompose) return run_decompose(decompose_mesh, auto_k, decompose_labels_in, decompose_out);
+    if (*param) return run_param(param_mesh, param_k, param_labels, param_solver, param_out, param_quiet);
   } catch (const zipit::Error& e) {
     std::cerr << "zipit: " << e.what() << "\n";
     return 2;

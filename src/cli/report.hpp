@@ -1,0 +1,27 @@
+#pragma once
+// The sections of report.json (see ARCHITECTURE.md, "report.json"), one function per section, so
+// every subcommand that writes a report (`param`, later `make`) writes the same keys.
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "zipit/decomposition.hpp"
+#include "zipit/mesh.hpp"
+#include "zipit/parameterization.hpp"
+
+namespace zipit::cli {
+
+/// "input": vertices, faces, edges, components, boundary_loops, genus of the input surface.
+nlohmann::json input_report(const Mesh& mesh);
+
+/// "decomposition": cylinders, interfaces, junctions (counts), order (the cylinder traversal),
+/// faces per cylinder and removed faces.
+nlohmann::json decomposition_report(const Decomposition& decomposition, const std::vector<int>& order);
+
+/// "param": solver, linear_solver, iterations, converged, seconds (elimination + init + solve)
+/// and each part, energy, initial_energy, energy_history (normalized, 4 for an isometry), flipped,
+/// constraint_residual, constraint_rows, redundant_rows, free_variables, and per cylinder its
+/// width l and height h.
+nlohmann::json param_report(const Parameterization& param);
+
+} // namespace zipit::cli
