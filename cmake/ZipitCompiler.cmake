@@ -11,8 +11,11 @@ if(ZIPIT_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${ZIPIT_CCACHE})
 endif()
 
+# Sanitized builds report undefined behaviour and carry on, so that tests/sanitizers.supp can
+# silence findings inside third-party headers; run them with UBSAN_OPTIONS=halt_on_error=1 (as
+# scripts/test-sanitizers.sh does) so that every other finding fails the run.
 if(ZIPIT_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

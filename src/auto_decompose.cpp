@@ -58,7 +58,7 @@ struct Seed {
   bool punch = false;
 };
 
-int label_of(const std::vector<int>& labels, const Mesh& mesh, Face f) {
+int label_of(const std::vector<int>& labels, Face f) {
   return f == Mesh::null_face() ? removed : labels[f.idx()];
 }
 
@@ -162,7 +162,7 @@ int merge_fragments(const Mesh& mesh, std::vector<int>& labels) {
       p.faces.push_back(f);
       for (Halfedge h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
         Face n = mesh.face(mesh.opposite(h));
-        const int ln = label_of(labels, mesh, n);
+        const int ln = label_of(labels, n);
         if (ln == removed) p.touches_open = true;
         else if (ln == p.label && part[n.idx()] < 0) {
           part[n.idx()] = int(parts.size());
@@ -191,7 +191,7 @@ int merge_fragments(const Mesh& mesh, std::vector<int>& labels) {
     std::map<int, int> shared;
     for (Face f : parts[i].faces) {
       for (Halfedge h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
-        const int ln = label_of(labels, mesh, mesh.face(mesh.opposite(h)));
+        const int ln = label_of(labels, mesh.face(mesh.opposite(h)));
         if (ln != removed && ln != parts[i].label) ++shared[ln];
       }
     }
@@ -213,10 +213,10 @@ int join_pinches(const Mesh& mesh, std::vector<int>& labels) {
     std::map<int, int> count;
     int next_to_open = removed;
     for (Halfedge h : CGAL::halfedges_around_target(mesh.halfedge(v), mesh)) {
-      const int l = label_of(labels, mesh, mesh.face(h));
+      const int l = label_of(labels, mesh.face(h));
       if (l == removed) continue;
       ++count[l];
-      if (label_of(labels, mesh, mesh.face(mesh.opposite(h))) == removed) next_to_open = l;
+      if (label_of(labels, mesh.face(mesh.opposite(h))) == removed) next_to_open = l;
     }
     int to = next_to_open;
     if (to == removed) {
@@ -291,7 +291,7 @@ int cut_bands(const Mesh& mesh, std::vector<int>& labels) {
     }
     int to = removed;
     for (Halfedge h : list[0]->halfedges) {
-      if (mesh.face(h) == strip.back()) to = label_of(labels, mesh, mesh.face(mesh.opposite(h)));
+      if (mesh.face(h) == strip.back()) to = label_of(labels, mesh.face(mesh.opposite(h)));
     }
     for (Face f : strip) labels[f.idx()] = to;
     changed += int(strip.size());
