@@ -1,2 +1,13 @@
 add_executable(example_mesh_info mesh_info.cpp)
 target_link_libraries(example_mesh_info PRIVATE zipit::zipit)
+
+add_executable(example_parameterize_mesh parameterize_mesh.cpp)
+target_link_libraries(example_parameterize_mesh PRIVATE zipit::zipit)
+
+if(ZIPIT_BUILD_TESTS)
+  # The examples run as tests: mesh_info must report the T's topology, parameterize_mesh exits
+  # non-zero when a triangle flipped or the solver did not converge.
+  add_test(NAME example_mesh_info COMMAND example_mesh_info)
+  set_tests_properties(example_mesh_info PROPERTIES PASS_REGULAR_EXPRESSION "boundary_loops 3\ngenus 0")
+  add_test(NAME example_parameterize_mesh COMMAND example_parameterize_mesh)
+endif()
