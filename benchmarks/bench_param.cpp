@@ -6,9 +6,10 @@
 // factor minimizing the symmetric Dirichlet energy before that energy is measured.
 // Prints one JSON line per run.
 //
-// Usage: bench_param [max_faces [mesh_dir]]
-//   max_faces  skip the procedural sizes above it (default 1e6)
+// Usage: bench_param [max_faces [mesh_dir [min_faces]]]
+//   max_faces  skip the procedural sizes above it (default 1e6; 0 runs only the real meshes)
 //   mesh_dir   defaults to $ZIPIT_DATA_DIR or ~/.cache/zipit/cgal-meshes (scripts/fetch-test-data.sh)
+//   min_faces  skip the procedural sizes below it (default 0), to resume a long run
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -159,9 +160,11 @@ int main(int argc, char** argv) {
   const fs::path dir = argc > 2                       ? fs::path(argv[2])
                        : std::getenv("ZIPIT_DATA_DIR") ? fs::path(std::getenv("ZIPIT_DATA_DIR"))
                                                        : fs::path(std::getenv("HOME")) / ".cache/zipit/cgal-meshes";
+  const double min_faces = argc > 3 ? std::atof(argv[3]) : 0;
   constexpr double arap_max_faces = 3.5e4; // ARAP is slow: only the small sizes
   for (double target : {1e4, 3e4, 1e5, 3e5, 1e6}) {
     if (target > max_faces) break;
+    if (target < min_faces) continue;
     {
       zipit::TubeOptions o;
       o.segments = int(std::lround(std::sqrt(target / 1.47)));
