@@ -209,7 +209,8 @@ int merge_fragments(const Mesh& mesh, std::vector<int>& labels) {
 // common one.
 int join_pinches(const Mesh& mesh, std::vector<int>& labels) {
   int changed = 0;
-  for (auto [v, region] : detail::region_pinches(mesh, labels)) {
+  for (const auto& pinch : detail::region_pinches(mesh, labels)) {
+    const Vertex v = pinch.first;
     std::map<int, int> count;
     int next_to_open = removed;
     for (Halfedge h : CGAL::halfedges_around_target(mesh.halfedge(v), mesh)) {
@@ -228,7 +229,6 @@ int join_pinches(const Mesh& mesh, std::vector<int>& labels) {
         ++changed;
       }
     }
-    (void)region;
   }
   return changed;
 }
