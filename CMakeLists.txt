@@ -33,6 +33,8 @@ add_library(zipit
   src/symmetric_dirichlet.cpp
   src/parameterization.cpp
   src/param_view.cpp
+  src/uv_locator.cpp
+  src/spiral.cpp
 )
 add_library(zipit::zipit ALIAS zipit)
 target_compile_features(zipit PUBLIC cxx_std_17)

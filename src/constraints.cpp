@@ -1,5 +1,7 @@
 #include "zipit/constraints.hpp"
 
+#include "zipit/detail/far_loop.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
@@ -25,20 +27,6 @@ Eigen::SparseMatrix<double> ConstraintSystem::matrix() const {
   return C;
 }
 
-namespace {
-
-// Position of each far-loop halfedge in the cut mesh's far loop (which starts at the seam).
-std::unordered_map<std::size_t, std::size_t> far_loop_positions(const Cylinder& c) {
-  const auto& loop = c.far_loop;
-  const std::size_t m = loop.halfedges.size();
-  const std::size_t start =
-      std::size_t(std::find(loop.vertices.begin(), loop.vertices.end(), c.seam.back()) - loop.vertices.begin());
-  std::unordered_map<std::size_t, std::size_t> position;
-  for (std::size_t k = 0; k < m; ++k) position[loop.halfedges[(start + k) % m].idx()] = k;
-  return position;
-}
-
-} // namespace
 
 ConstraintSystem build_constraints(const Mesh& mesh, const Decomposition& d) {
   ConstraintSystem s;
@@ -66,7 +54,7 @@ ConstraintSystem build_constraints(const Mesh& mesh, const Decomposition& d) {
   // x^P_v - x^P_u + x^Q_v - x^Q_u = 0.
   std::vector<std::unordered_map<std::size_t, std::size_t>> position(d.cylinders.size());
   for (const Cylinder& c : d.cylinders) {
-    if (c.far_loop.kind == LoopKind::transition) position[c.label] = far_loop_positions(c);
+    if (c.far_loop.kind == LoopKind::transition) position[c.label] = detail::far_loop_positions(c);
   }
   for (const Interface& arc : d.interfaces) {
     const int P = arc.cylinder_a, Q = arc.cylinder_b;

@@ -1,0 +1,252 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "zipit/decomposition.hpp"
+#include "zipit/error.hpp"
+#include "zipit/parameterization.hpp"
+#include "zipit/shapes.hpp"
+#include "zipit/spiral.hpp"
+
+using namespace zipit;
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+struct Prepared {
+  Mesh mesh;
+  Decomposition decomposition;
+  Parameterization param;
+};
+
+Prepared tee(int resolution = 10) {
+  TShapeOptions o;
+  o.resolution = resolution;
+  TShape t = make_t_shape(o);
+  Prepared p{t.mesh, decompose(t.mesh, t.labels), {}};
+  p.param = parameterize(p.mesh, p.decomposition);
+  return p;
+}
+
+// Gaps between consecutive samples; turns (along an open loop) excluded.
+double largest_step(const Spiral& s) {
+  double step = 0;
+  for (std::size_t i = 0; i + 1 < s.points.size(); ++i) {
+    if (!s.is_turn(i)) step = std::max(step, (s.points[i + 1].position - s.points[i].position).norm());
+  }
+  return step;
+}
+
+bool on_loop(const Prepared& p, const SpiralPoint& q, bool open) {
+  const CylinderParam& cp = p.param.cylinders[std::size_t(q.cylinder)];
+  const Cylinder& c = p.decomposition.cylinders[std::size_t(q.cylinder)];
+  const double y = cp.uv[(open ? c.cut.open_loop : c.cut.far_loop)[0].idx()].y();
+  return std::abs(q.uv.y() - y) < 1e-9 * cp.width;
+}
+
+} // namespace
+
+TEST_CASE("spiral: on an open tube the curve is a helix of the asked windings", "[spiral]") {
+  TubeOptions o{1.3, 3.7, 64, 24, false};
+  const Mesh tube = make_tube(o);
+  const Decomposition d = decompose(tube, std::vector<int>(tube.number_of_faces(), 0));
+  ParamOptions po;
+  po.relative_tolerance = 1e-12;
+  const Parameterization param = parameterize(tube, d, po);
+  const double w = 5;
+  SpiralOptions so;
+  so.windings = {w};
+  so.sample_spacing = 0.05;
+  const Spiral s = make_spiral(tube, d, param, so);
+  REQUIRE(s.lines.size() == 1);
+  REQUIRE(s.points.size() > 100);
+  // Radius within 1% (the polygon's chords sit at most R (1 - cos(pi / 64)) inside).
+  double angle = 0;
+  for (std::size_t i = 0; i < s.points.size(); ++i) {
+    const Eigen::Vector3d& q = s.points[i].position;
+    REQUIRE(std::hypot(q.x(), q.y()) == Approx(o.radius).epsilon(0.01));
+    if (i) {
+      const Eigen::Vector3d& a = s.points[i - 1].position;
+      angle += std::remainder(std::atan2(q.y(), q.x()) - std::atan2(a.y(), a.x()), 2 * pi);
+    }
+  }
+  // From one open end to the other, w turns, with z linear in the angle: pitch = length / w.
+  CHECK(std::abs(angle) / (2 * pi) == Approx(w).epsilon(0.01));
+  CHECK(std::abs(s.points.back().position.z() - s.points.front().position.z()) == Approx(o.length).epsilon(1e-9));
+  const double pitch = o.length / w;
+  double a = 0;
+  for (std::size_t i = 1; i < s.points.size(); ++i) {
+    const Eigen::Vector3d &p = s.points[i].position, &q = s.points[i - 1].position;
+    a += std::remainder(std::atan2(p.y(), p.x()) - std::atan2(q.y(), q.x()), 2 * pi);
+    const double dz = p.z() - s.points.front().position.z();
+    REQUIRE(std::abs(dz - std::abs(a) / (2 * pi) * pitch) < 0.01 * pitch);
+  }
+  // Adjacent windings are one pitch apart along the axis.
+  REQUIRE(!s.rulings.empty());
+  for (const SpiralRuling& r : s.rulings) {
+    const double dz = s.points[r.upper].position.z() - s.points[r.lower].position.z();
+    REQUIRE(std::abs(dz) == Approx(pitch).epsilon(0.01));
+  }
+  CHECK(s.spacing_cv < 0.01);
+}
+
+TEST_CASE("spiral: windings follow the asked width on a tube", "[spiral]") {
+  TubeOptions o{1.0, 4.0, 48, 0, false};
+  const Mesh tube = make_tube(o);
+  const Decomposition d = decompose(tube, std::vector<int>(tube.number_of_faces(), 0));
+  const Parameterization param = parameterize(tube, d);
+  SpiralOptions so;
+  so.width = 0.5;
+  const Spiral s = make_spiral(tube, d, param, so);
+  CHECK(s.spacing_mean == Approx(0.5 / std::sqrt(1 - std::pow(0.5 / param.cylinders[0].width, 2))).epsilon(0.02));
+  // The ruling joins points at the same x, so it is the winding distance along the axis; the
+  // width asked for is the perpendicular distance between windings.
+  const double l = param.cylinders[0].width, h = param.cylinders[0].height, wn = s.windings[0];
+  CHECK(l * h / std::hypot(wn * l, h) == Approx(0.5).epsilon(1e-9));
+}
+
+TEST_CASE("spiral: the T gets one connected curve from open end to open end", "[spiral]") {
+  const Prepared p = tee(10);
+  SpiralOptions so;
+  so.width = 0.4;
+  const Spiral s = make_spiral(p.mesh, p.decomposition, p.param, so);
+  const std::size_t n = p.decomposition.cylinders.size();
+  REQUIRE(n == 3);
+  REQUIRE(s.order.size() == n);
+  // One line in the first and last cylinder, a Fermat pair in the middle one.
+  REQUIRE(s.lines.size() == 4);
+  CHECK(s.lines[0].cylinder == s.order[0]);
+  CHECK(s.lines[1].cylinder == s.order[1]);
+  CHECK(s.lines[2].cylinder == s.order[1]);
+  CHECK(s.lines[3].cylinder == s.order[2]);
+  // Starts and ends on open loops; the Fermat pair meets the middle open loop twice.
+  CHECK(on_loop(p, s.points.front(), true));
+  CHECK(on_loop(p, s.points.back(), true));
+  CHECK(on_loop(p, s.points[s.lines[1].last], true));
+  CHECK(on_loop(p, s.points[s.lines[2].first], true));
+  CHECK(s.is_turn(s.lines[1].last));
+  // The two Fermat lines are parallel.
+  const Eigen::Vector2d da = s.lines[1].end - s.lines[1].start, db = s.lines[2].end - s.lines[2].start;
+  CHECK(std::abs(da.x() * db.y() - da.y() * db.x()) < 1e-9 * da.squaredNorm());
+  // Crosses both transitions: the shared sample lies on the far loop of both cylinders.
+  REQUIRE(s.crossing_interface.size() == 2);
+  for (std::size_t k : {std::size_t(1), std::size_t(3)}) {
+    const std::size_t at = s.lines[k].first;
+    REQUIRE(at == s.lines[k - 1].last);
+    CHECK(on_loop(p, s.points[at], false));
+    SpiralPoint other = s.points[at];
+    other.cylinder = s.lines[k].cylinder;
+    other.uv = s.lines[k].start;
+    CHECK(on_loop(p, other, false));
+  }
+  // Connected: no gap larger than a few sample steps (turns run along the open loop).
+  CHECK(largest_step(s) < 4 * so.width);
+  // Never much closer to itself than the spacing, away from its own neighbourhood. Near the
+  // junctions (cone points of the parameterization, 3 pi around) the map compresses: there the
+  // closest approach is measured at 0.46 of the mean spacing (resolutions 10 and 16), so the
+  // bound is 0.4 rather than the 0.5 we would like.
+  double closest = 1e300;
+  std::string where;
+  for (std::size_t i = 0; i < s.points.size(); ++i) {
+    for (std::size_t j = i + 1; j < s.points.size(); ++j) {
+      if (std::abs(s.points[i].arc_length - s.points[j].arc_length) < 2 * so.width) continue;
+      const double dist = (s.points[i].position - s.points[j].position).norm();
+      if (dist < closest) {
+        closest = dist;
+        where = "points " + std::to_string(i) + " (cyl " + std::to_string(s.points[i].cylinder) + ", line " +
+                std::to_string(s.points[i].line) + ", v " + std::to_string(s.points[i].uv.y()) + ") and " +
+                std::to_string(j) + " (cyl " + std::to_string(s.points[j].cylinder) + ", line " +
+                std::to_string(s.points[j].line) + ", v " + std::to_string(s.points[j].uv.y()) + ")";
+      }
+    }
+  }
+  INFO("closest " << closest << " at " << where << ", spacing " << s.spacing_mean);
+  CHECK(closest > 0.4 * s.spacing_mean);
+  CHECK(s.length > 0);
+  CHECK(s.spacing_cv < 0.5);
+  REQUIRE(s.kink_degrees.size() == 2);
+}
+
+TEST_CASE("spiral: order, windings and passing points change the curve as documented", "[spiral]") {
+  const Prepared p = tee(8);
+  SpiralOptions base;
+  base.width = 0.4;
+  const Spiral s0 = make_spiral(p.mesh, p.decomposition, p.param, base);
+
+  SECTION("windings") {
+    SpiralOptions o = base;
+    o.windings = {2.5, 3.0, 1.5};
+    const Spiral s = make_spiral(p.mesh, p.decomposition, p.param, o);
+    for (const SpiralLine& ln : s.lines) {
+      const double l = p.param.cylinders[std::size_t(ln.cylinder)].width;
+      CHECK(std::abs(ln.end.x() - ln.start.x()) == Approx(o.windings[std::size_t(ln.cylinder)] * l).epsilon(1e-12));
+      CHECK(ln.windings == o.windings[std::size_t(ln.cylinder)]);
+    }
+  }
+  SECTION("order") {
+    SpiralOptions o = base;
+    o.order = {s0.order[2], s0.order[1], s0.order[0]};
+    const Spiral s = make_spiral(p.mesh, p.decomposition, p.param, o);
+    CHECK(s.order == o.order);
+    CHECK(s.lines.front().cylinder == o.order[0]);
+    CHECK(s.lines.back().cylinder == o.order[2]);
+    CHECK(s.lines[1].cylinder == o.order[1]);
+  }
+  SECTION("passing points") {
+    for (double t : {0.2, 0.7}) {
+      SpiralOptions o = base;
+      o.passing = {t, 0.5};
+      const Spiral s = make_spiral(p.mesh, p.decomposition, p.param, o);
+      CHECK(s.passing == o.passing);
+      // The crossing sits at fraction t of the interface's 3D length (uv and 3D lengths agree to
+      // the parameterization's distortion).
+      const Interface& arc = p.decomposition.interfaces[std::size_t(s.crossing_interface[0])];
+      const Eigen::Vector3d x = s.points[s.lines[0].last].position;
+      double total = 0, at = -1, best = 1e300;
+      for (std::size_t j = 0; j < arc.halfedges.size(); ++j) {
+        const Point_3 a = p.mesh.point(p.mesh.source(arc.halfedges[j]));
+        const Point_3 b = p.mesh.point(p.mesh.target(arc.halfedges[j]));
+        const Eigen::Vector3d ea(a.x(), a.y(), a.z()), eb(b.x(), b.y(), b.z());
+        const double len = (eb - ea).norm();
+        const double u = std::clamp((x - ea).dot(eb - ea) / (len * len), 0.0, 1.0);
+        const double dist = (ea + u * (eb - ea) - x).norm();
+        if (dist < best) best = dist, at = total + u * len;
+        total += len;
+      }
+      CHECK(best < 1e-9);
+      CHECK(at / total == Approx(t).margin(0.05));
+    }
+  }
+}
+
+TEST_CASE("spiral: impossible options are refused with a clear message", "[spiral]") {
+  const Prepared p = tee(6);
+  SpiralOptions o;
+  o.width = 100;
+  CHECK_THROWS_WITH(make_spiral(p.mesh, p.decomposition, p.param, o), Catch::Contains("too wide for cylinder"));
+  o.width = 0;
+  CHECK_THROWS_WITH(make_spiral(p.mesh, p.decomposition, p.param, o), Catch::Contains("width must be positive"));
+  o.width = 0.3;
+  o.order = {0, 1, 7};
+  CHECK_THROWS_WITH(make_spiral(p.mesh, p.decomposition, p.param, o), Catch::Contains("cylinder 7, which does not exist"));
+  o.order = {0, 0, 1};
+  CHECK_THROWS_WITH(make_spiral(p.mesh, p.decomposition, p.param, o), Catch::Contains("twice"));
+  o.order.clear();
+  o.windings = {1, -2, 1};
+  CHECK_THROWS_WITH(make_spiral(p.mesh, p.decomposition, p.param, o), Catch::Contains("must be positive"));
+  o.windings = {1, 2};
+  CHECK_THROWS_WITH(make_spiral(p.mesh, p.decomposition, p.param, o), Catch::Contains("3 cylinders"));
+  o.windings.clear();
+  o.passing = {0.5};
+  CHECK_THROWS_WITH(make_spiral(p.mesh, p.decomposition, p.param, o), Catch::Contains("one per crossing"));
+}
+
+TEST_CASE("spiral: a Hamiltonian order is found or the graph is named", "[spiral]") {
+  Decomposition d;
+  d.cylinders.resize(4);
+  d.adjacency = {{1, 2, 3}, {0}, {0}, {0}}; // a star: no path visits all four
+  CHECK_THROWS_WITH(default_order(d), Catch::Contains("0: 1 2 3; 1: 0; 2: 0; 3: 0"));
+  d.adjacency = {{1}, {0, 2}, {1, 3}, {2}};
+  CHECK((default_order(d) == std::vector<int>{0, 1, 2, 3} || default_order(d) == std::vector<int>{3, 2, 1, 0}));
+}
