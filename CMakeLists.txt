@@ -33,8 +33,14 @@ add_library(zipit
   src/symmetric_dirichlet.cpp
   src/parameterization.cpp
   src/param_view.cpp
+  src/cut_plan.cpp
+  src/preview.cpp
   src/uv_locator.cpp
   src/spiral.cpp
+  src/ribbon.cpp
+  src/unfold.cpp
+  src/fabrication.cpp
+  src/pipeline.cpp
 )
 add_library(zipit::zipit ALIAS zipit)
 target_compile_features(zipit PUBLIC cxx_std_17)

@@ -13,6 +13,7 @@ packages=(
   nlohmann-json3-dev # report.json writer
   libsuitesparse-dev # optional CHOLMOD solver (faster sparse Cholesky)
   libopenblas0-serial # single-threaded optimized BLAS for CHOLMOD supernodal factorization
+  python3-ezdxf      # tests read the DXF cut plans back with an independent DXF library
 )
 if [[ "${ZIPIT_WITH_FUZZ:-0}" == 1 ]]; then packages+=(clang libclang-rt-dev); fi
 

@@ -341,6 +341,18 @@ void write_param_svg(std::ostream& out, const Decomposition& d, const Parameteri
       }
     }
     out << "</g>\n";
+    // Curves on top (the spiral's lines).
+    if (c < options.curves.size()) {
+      for (const auto& line : options.curves[c]) {
+        if (line.size() < 2) continue;
+        out << "<polyline points=\"";
+        for (std::size_t i = 0; i < line.size(); ++i) {
+          out << (i ? " " : "") << num(p.x0 + fig.scale * (line[i].x() - p.lo.x())) << ","
+              << num(p.y0 + fig.scale * (p.hi.y() - line[i].y()));
+        }
+        out << "\" fill=\"none\" stroke=\"#111111\" stroke-width=\"" << num(options.curve_px) << "\"/>\n";
+      }
+    }
     // Junction vertices (every copy).
     if (options.junction_px > 0) {
       for (Vertex v : mesh.vertices()) {
@@ -407,6 +419,70 @@ void write_param_obj(const fs::path& path, const Decomposition& d, const Paramet
       out << "\n";
     }
     base += mesh.number_of_vertices();
+  }
+  write_file_atomically(path, out.str(), "OBJ file");
+}
+
+} // namespace zipit
+
+namespace zipit {
+
+std::vector<std::vector<std::vector<Eigen::Vector2d>>> spiral_polylines(const Spiral& s, std::size_t cylinders) {
+  std::vector<std::vector<std::vector<Eigen::Vector2d>>> out(cylinders);
+  for (std::size_t li = 0; li < s.lines.size(); ++li) {
+    const SpiralLine& ln = s.lines[li];
+    if (std::size_t(ln.cylinder) >= cylinders) continue;
+    const double l = s.period[std::size_t(ln.cylinder)];
+    auto& lines = out[std::size_t(ln.cylinder)];
+    lines.emplace_back();
+    for (std::size_t i = ln.first; i <= ln.last; ++i) {
+      // The crossing sample is stored in the previous cylinder's domain: use the line's own end.
+      const Eigen::Vector2d q = i == ln.first ? ln.start : i == ln.last ? ln.end : s.points[i].uv;
+      if (!lines.back().empty()) {
+        const Eigen::Vector2d prev = lines.back().back();
+        const double dx = std::remainder(q.x() - prev.x(), l);
+        if (std::abs(q.x() - prev.x() - dx) > 1e-9 * l) {
+          // Wraps around the seam: finish this piece past the edge, start the next before it.
+          lines.back().push_back(prev + Eigen::Vector2d(dx, q.y() - prev.y()));
+          lines.emplace_back();
+          lines.back().push_back(q - Eigen::Vector2d(dx, q.y() - prev.y()));
+        }
+      }
+      lines.back().push_back(q);
+    }
+  }
+  // Unwrapped line ends lie a whole number of periods off the domain: fold each piece by the
+  // period that brings its middle inside.
+  for (std::size_t c = 0; c < cylinders; ++c) {
+    if (out[c].empty()) continue;
+    const double l = s.period[c];
+    double lo = 1e300;
+    for (const SpiralPoint& p : s.points) if (std::size_t(p.cylinder) == c) lo = std::min(lo, p.uv.x());
+    for (auto& piece : out[c]) {
+      const Eigen::Vector2d mid = 0.5 * (piece.front() + piece.back());
+      const double shift = std::floor((mid.x() - lo) / l) * l;
+      for (auto& q : piece) q.x() -= shift;
+    }
+  }
+  return out;
+}
+
+void write_spiral_obj(const fs::path& path, const Spiral& s) {
+  std::ostringstream out;
+  out << "# zipit spiral: " << s.points.size() << " samples, length " << s.length << "\n";
+  for (const SpiralPoint& p : s.points) {
+    out << "v " << exact_num(p.position.x()) << " " << exact_num(p.position.y()) << " " << exact_num(p.position.z()) << "\n";
+  }
+  std::size_t start = 0;
+  for (std::size_t i = 0; i < s.points.size(); ++i) {
+    if (i + 1 == s.points.size() || s.is_turn(i)) {
+      if (i > start) {
+        out << "l";
+        for (std::size_t k = start; k <= i; ++k) out << " " << k + 1;
+        out << "\n";
+      }
+      start = i + 1;
+    }
   }
   write_file_atomically(path, out.str(), "OBJ file");
 }

@@ -17,7 +17,10 @@ add_executable(zipit_tests
   test_parameterization.cpp
   test_param_view.cpp
   test_cli_param.cpp
+  test_cut_plan.cpp
+  test_preview.cpp
   test_spiral.cpp
+  test_ribbon.cpp
 )
 target_link_libraries(zipit_tests PRIVATE zipit::zipit Catch2::Catch2)
 zipit_target_warnings(zipit_tests)

@@ -6,8 +6,11 @@
 #include <iosfwd>
 #include <string>
 
+#include <vector>
+
 #include "zipit/decomposition.hpp"
 #include "zipit/parameterization.hpp"
+#include "zipit/spiral.hpp"
 
 namespace zipit {
 
@@ -22,6 +25,9 @@ struct ParamSvgOptions {
   double boundary_px = 2.5;      ///< width of the open loop, seam and interface lines
   double junction_px = 4;        ///< radius of the junction dots
   std::string title;             ///< "" gives "parameterization: K cylinders, F faces, solver S"
+  /// Per cylinder, polylines in its uv to draw on top (e.g. spiral_polylines()); may be empty.
+  std::vector<std::vector<std::vector<Eigen::Vector2d>>> curves;
+  double curve_px = 1.5;         ///< width of those polylines
 
   /// Throws zipit::Error for negative, non-finite or (where a size is needed) zero values.
   void validate() const;
@@ -49,5 +55,13 @@ void write_param_svg(const std::filesystem::path& path, const Decomposition& dec
 /// complete. Throws zipit::Error like write_param_svg() and when the file cannot be written.
 void write_param_obj(const std::filesystem::path& path, const Decomposition& decomposition,
                      const Parameterization& param);
+
+/// The spiral's lines folded into each cylinder's cut domain, split where they wrap around the
+/// seam: per cylinder a list of polylines, ready for ParamSvgOptions::curves.
+std::vector<std::vector<std::vector<Eigen::Vector2d>>> spiral_polylines(const Spiral& spiral, std::size_t cylinders);
+
+/// The spiral as an OBJ polyline: `v` per sample, one `l` element per run between turns. The
+/// file appears only once complete; throws zipit::Error if it cannot be written.
+void write_spiral_obj(const std::filesystem::path& path, const Spiral& spiral);
 
 } // namespace zipit

@@ -1,5 +1,8 @@
 // The zipit command-line program. Exit codes: 0 success, 2 bad input or options, 1 internal failure.
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <tuple>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +15,8 @@
 
 #include "report.hpp"
 #include "zipit/zipit.hpp"
+
+#include <CGAL/Polygon_mesh_processing/bbox.h>
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -279,6 +284,196 @@ int run_param(const std::string& mesh_path, int k, const std::string& labels_pat
   return 0;
 }
 
+// "600x400" -> {600, 400}.
+std::pair<double, double> parse_bed(const std::string& text) {
+  const auto x = text.find_first_of("xX");
+  try {
+    if (x == std::string::npos) throw std::invalid_argument("no x");
+    std::size_t used = 0;
+    const double w = std::stod(text.substr(0, x), &used);
+    if (used != x) throw std::invalid_argument("junk");
+    const std::string rest = text.substr(x + 1);
+    const double h = std::stod(rest, &used);
+    if (used != rest.size()) throw std::invalid_argument("junk");
+    if (!(w > 0) || !(h > 0) || !std::isfinite(w) || !std::isfinite(h)) throw std::invalid_argument("size");
+    return {w, h};
+  } catch (const std::invalid_argument&) {
+  } catch (const std::out_of_range&) {
+  }
+  throw zipit::Error("--bed '" + text + "' is not a bed size; write it as WIDTHxHEIGHT in mm, e.g. 600x400");
+}
+
+struct MakeArgs {
+  std::string mesh, labels, solver = "newton", out = "zipit-out", bed = "600x400", stop_after;
+  int auto_k = 0;
+  double size = 500, width = 0, seam_allowance = 0;
+  std::vector<int> order;
+  std::vector<double> windings, passing;
+  bool quiet = false;
+};
+
+std::string sheet_name(int k, const char* ext) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "sheet-%02d.%s", k + 1, ext);
+  return buf;
+}
+
+int run_make(const MakeArgs& a) {
+  if ((a.auto_k > 0) == !a.labels.empty()) throw zipit::Error("make: give either --auto K or --labels FILE");
+  if (a.out.empty()) throw zipit::Error("make: --out needs a folder name");
+  if (!a.stop_after.empty() && a.stop_after != "spiral") {
+    throw zipit::Error("--stop-after '" + a.stop_after + "': only 'spiral' is supported");
+  }
+  {
+    std::error_code ec;
+    const fs::file_status st = fs::status(a.out, ec);
+    if (fs::exists(st) && !fs::is_directory(st)) {
+      throw zipit::Error("output folder '" + a.out + "' exists and is not a folder; choose another --out");
+    }
+  }
+  zipit::PipelineOptions o;
+  o.size_mm = a.size;
+  o.width_mm = a.width;
+  o.auto_k = a.auto_k;
+  o.spiral.order = a.order;
+  o.spiral.windings = a.windings;
+  o.spiral.passing = a.passing;
+  o.param.solver = a.solver == "slim" ? zipit::ParamSolver::slim : zipit::ParamSolver::newton;
+  std::tie(o.unfold.bed_width, o.unfold.bed_height) = parse_bed(a.bed);
+  o.plan.seam_allowance = a.seam_allowance;
+  if (!(a.size > 0) || !std::isfinite(a.size)) throw zipit::Error("--size must be a positive number of mm");
+  if (!(a.width >= 0) || !std::isfinite(a.width)) throw zipit::Error("--width must be a positive number of mm");
+
+  const auto start = std::chrono::steady_clock::now();
+  const zipit::Mesh mesh = zipit::read_mesh(a.mesh).mesh;
+  const double seconds_read = seconds_since(start);
+  if (!a.labels.empty()) o.labels = zipit::read_labels(a.labels, mesh.number_of_faces());
+
+  const bool show_progress = !a.quiet && isatty(fileno(stderr));
+  const char* stages[] = {"decompose", "param", "spiral", "ribbon", "unfold", "plan"};
+  if (show_progress) {
+    o.stage_started = [&](const std::string& stage) {
+      int k = 0;
+      while (k < 6 && stage != stages[k]) ++k;
+      std::string bar(std::size_t(k), '#');
+      bar.resize(6, '.');
+      std::fprintf(stderr, "\r[%s] %-10s                              ", bar.c_str(), stage.c_str());
+      std::fflush(stderr);
+    };
+    o.param.progress = [](const zipit::ParamProgress& p) {
+      std::fprintf(stderr, "\r[#.....] param      iteration %4d  energy %.6f", p.iteration, p.energy);
+      std::fflush(stderr);
+    };
+  }
+  auto end_progress = [&] {
+    if (show_progress) std::fputc('\n', stderr);
+  };
+
+  zipit::PipelineResult run;
+  json report;
+  try {
+    if (a.stop_after == "spiral") {
+      // The same stages up to the curve, without ribbon and plans.
+      zipit::PipelineOptions po = o;
+      run.mesh = mesh;
+      const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(run.mesh);
+      const double largest = std::max({box.xmax() - box.xmin(), box.ymax() - box.ymin(), box.zmax() - box.zmin()});
+      run.scale = po.size_mm / largest;
+      zipit::scale_mesh(run.mesh, run.scale);
+      if (po.stage_started) po.stage_started("decompose");
+      run.decomposition = po.labels.empty() ? zipit::auto_decompose(run.mesh, po.auto_k).decomposition
+                                            : zipit::decompose(run.mesh, po.labels);
+      if (po.stage_started) po.stage_started("param");
+      run.param = zipit::parameterize(run.mesh, run.decomposition, po.param);
+      if (po.stage_started) po.stage_started("spiral");
+      zipit::SpiralOptions so = po.spiral;
+      so.width = po.width_mm > 0 ? po.width_mm : 1;
+      so.validate(run.decomposition);
+      so.order = so.order.empty() ? zipit::default_order(run.decomposition) : so.order;
+      run.width_mm = po.width_mm > 0 ? po.width_mm : zipit::default_width(run.mesh, run.decomposition, run.param, so.order);
+      so.width = run.width_mm;
+      run.spiral = zipit::make_spiral(run.mesh, run.decomposition, run.param, so);
+    } else {
+      run = zipit::run_pipeline(mesh, o);
+    }
+  } catch (...) {
+    end_progress();
+    throw;
+  }
+  end_progress();
+
+  report["input"] = zipit::cli::input_report(mesh);
+  report["input"]["file"] = fs::path(a.mesh).filename().string();
+  report["input"]["scale_mm_per_unit"] = run.scale;
+  report["decomposition"] = zipit::cli::decomposition_report(run.decomposition, run.spiral.order);
+  report["param"] = zipit::cli::param_report(run.param);
+  report["spiral"] = zipit::cli::spiral_report(run.spiral);
+  report["spiral"]["width_mm"] = run.width_mm;
+
+  StagedOutputDir out(a.out);
+  zipit::ParamSvgOptions svg;
+  svg.curves = zipit::spiral_polylines(run.spiral, run.decomposition.cylinders.size());
+  svg.title = "spiral: " + std::to_string(run.decomposition.cylinders.size()) + " cylinders, width " +
+              std::to_string(int(std::lround(run.width_mm))) + " mm";
+  zipit::write_param_svg(out.file("spiral.svg"), run.decomposition, run.param, svg);
+  zipit::write_spiral_obj(out.file("spiral.obj"), run.spiral);
+  std::vector<std::string> written{"spiral.svg", "spiral.obj"};
+  if (a.stop_after.empty()) {
+    report["ribbon"] = zipit::cli::ribbon_report(run);
+    report["unfold"] = zipit::cli::unfold_report(run);
+    report["zipper"] = zipit::cli::zipper_report(run);
+    for (int k = 0; k < int(run.plan.sheets.size()); ++k) {
+      zipit::write_sheet_svg(out.file(sheet_name(k, "svg")), run.plan.sheets[std::size_t(k)]);
+      zipit::write_sheet_dxf(out.file(sheet_name(k, "dxf")), run.plan.sheets[std::size_t(k)]);
+      written.push_back(sheet_name(k, "svg/.dxf"));
+    }
+    zipit::write_ribbon_obj(out.file("ribbon.obj"), run.ribbon);
+    zipit::write_flat_obj(out.file("flat.obj"), run.layout);
+    zipit::PreviewInput preview;
+    preview.V = run.ribbon.V();
+    preview.F = run.ribbon.F();
+    preview.face_param.resize(preview.F.rows());
+    const double total = std::max(1e-12, run.plan.zipper_length);
+    for (Eigen::Index f = 0; f < preview.F.rows(); ++f) {
+      double s = 0;
+      for (int k = 0; k < 3; ++k) s += run.ribbon.vertices[std::size_t(preview.F(f, k))].arc_length;
+      preview.face_param[f] = std::clamp(s / 3 / total, 0.0, 1.0);
+    }
+    for (const auto& p : run.spiral.points) preview.curve.push_back(p.position);
+    preview.sheets = run.plan.sheets;
+    preview.title = fs::path(a.mesh).filename().string() + ": " + std::to_string(int(std::lround(run.plan.zipper_length / 10)) / 100.0).substr(0, 5) +
+                    " m of zipper, " + std::to_string(run.layout.pieces.size()) + " pieces on " +
+                    std::to_string(run.layout.sheets) + " sheets";
+    zipit::write_preview_svg(out.file("preview.svg"), preview);
+    written.insert(written.end(), {"ribbon.obj", "flat.obj", "preview.svg"});
+  }
+  json seconds{{"read", seconds_read}};
+  for (const auto& [stage, secs] : run.seconds) seconds[stage] = secs;
+  seconds["total"] = seconds_since(start);
+  report["seconds"] = seconds;
+  write_json_file(out.file("report.json"), report);
+  out.commit();
+  if (!a.quiet) {
+    std::cout << a.mesh << ": " << run.decomposition.cylinders.size() << " cylinders, ribbon width "
+              << run.width_mm << " mm\n";
+    std::cout << "  zipper    " << run.spiral.length / 1000 << " m";
+    if (a.stop_after.empty()) {
+      std::cout << ", " << run.plan.markers << " markers every 50 mm\n"
+                << "  pieces    " << run.layout.pieces.size() << " on " << run.layout.sheets << " sheets of "
+                << a.bed << " mm (" << std::lround(100 * run.layout.utilization) << "% used)\n"
+                << "  distance  " << run.ribbon_metrics.hausdorff << " mm at most from the input ("
+                << 100 * run.ribbon_metrics.hausdorff / run.ribbon_metrics.bbox_diagonal << "% of its diagonal), "
+                << run.ribbon_metrics.mean_distance << " mm on average\n";
+    } else {
+      std::cout << "\n";
+    }
+    std::cout << "  wrote into " << a.out << ": ";
+    for (std::size_t i = 0; i < written.size(); ++i) std::cout << (i ? ", " : "") << written[i];
+    std::cout << ", report.json\n";
+  }
+  return 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -324,6 +519,26 @@ int main(int argc, char** argv) {
   param->add_option("--out", param_out, "output folder (default zipit-out)");
   param->add_flag("--quiet", param_quiet, "no progress display and no summary");
 
+  MakeArgs make_args;
+  auto* make = app.add_subcommand("make", "The whole job: cut plans (sheet-NN.svg/.dxf), ribbon.obj, flat.obj, preview.svg, report.json");
+  make->add_option("MESH", make_args.mesh, "mesh file")->required();
+  auto* make_labels = make->add_option("--labels", make_args.labels, "labels file naming the cylinders");
+  make->add_option("--auto", make_args.auto_k, "automatic decomposition into K cylinders")
+      ->check(CLI::Range(1, 1000))
+      ->excludes(make_labels);
+  make->add_option("--size", make_args.size, "largest side of the model's bounding box, mm (default 500)");
+  make->add_option("--width", make_args.width, "ribbon width, mm (default: about 10 m of zipper at 500 mm)");
+  make->add_option("--order", make_args.order, "traversal of the cylinders, e.g. 2,0,1")->delimiter(',');
+  make->add_option("--windings", make_args.windings, "windings per cylinder, e.g. 3,4.5,3")->delimiter(',');
+  make->add_option("--passing", make_args.passing, "where the curve crosses each interface, fractions in [0,1]")
+      ->delimiter(',');
+  make->add_option("--bed", make_args.bed, "laser bed WIDTHxHEIGHT in mm (default 600x400)");
+  make->add_option("--seam-allowance", make_args.seam_allowance, "mm added around every outline (default 0)");
+  make->add_option("--solver", make_args.solver, "newton (default) or slim")->check(CLI::IsMember({"newton", "slim"}));
+  make->add_option("--stop-after", make_args.stop_after, "spiral: write only the curve (spiral.obj, spiral.svg)");
+  make->add_option("--out", make_args.out, "output folder (default zipit-out)");
+  make->add_flag("--quiet", make_args.quiet, "no progress display and no summary");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -336,6 +551,7 @@ int main(int argc, char** argv) {
     if (*info) return run_info(mesh_path, as_json);
     if (*shape) return run_shape(shape_name, resolution, closed, shape_out);
     if (*decompose) return run_decompose(decompose_mesh, auto_k, decompose_labels_in, decompose_out);
+    if (*make) return run_make(make_args);
     if (*param) return run_param(param_mesh, param_k, param_labels, param_solver, param_out, param_quiet);
   } catch (const zipit::Error& e) {
     std::cerr << "zipit: " << e.what() << "\n";

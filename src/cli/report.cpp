@@ -1,6 +1,8 @@
 #include "report.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <map>
 
 #include "zipit/topology.hpp"
 
@@ -46,6 +48,116 @@ json param_report(const Parameterization& p) {
               {"redundant_rows", p.redundant_rows},
               {"free_variables", p.free_variables},
               {"cylinders", cylinders}};
+}
+
+json spiral_report(const Spiral& s) {
+  return json{{"length_mm", s.length},
+              {"windings", s.windings},
+              {"spacing_mean_mm", s.spacing_mean},
+              {"spacing_cv", s.spacing_cv},
+              {"passing", s.passing},
+              {"kink_degrees", s.kink_degrees},
+              {"samples", s.points.size()},
+              {"lines", s.lines.size()}};
+}
+
+namespace {
+
+// Per (curve point, side): the flat outline edge to the next curve point of that side.
+std::map<std::pair<int, int>, double> flat_side_edges(const Ribbon& r, const Layout& layout) {
+  std::map<std::pair<int, int>, double> flat;
+  for (const FlatPiece& piece : layout.pieces) {
+    const std::size_t m = piece.outline.size();
+    for (std::size_t i = 0; i < m; ++i) {
+      const int a = piece.outline[i], b = piece.outline[(i + 1) % m];
+      const RibbonVertex& va = r.vertices[std::size_t(piece.vertices[std::size_t(a)])];
+      const RibbonVertex& vb = r.vertices[std::size_t(piece.vertices[std::size_t(b)])];
+      if (va.side == RibbonSide::open || va.side != vb.side || std::abs(va.curve_point - vb.curve_point) != 1) continue;
+      flat[{std::min(va.curve_point, vb.curve_point), int(va.side)}] =
+          (piece.positions[std::size_t(a)] - piece.positions[std::size_t(b)]).norm();
+    }
+  }
+  return flat;
+}
+
+} // namespace
+
+double side_mismatch(const Ribbon& r, const Layout& layout) {
+  const auto flat = flat_side_edges(r, layout);
+  double worst = 0, left = 0, right = 0;
+  int last = -2;
+  for (const auto& [key, len] : flat) {
+    if (key.second != int(RibbonSide::left)) continue;
+    const auto other = flat.find({key.first, int(RibbonSide::right)});
+    if (other == flat.end()) continue;
+    if (key.first != last + 1) {
+      worst = std::max(worst, std::abs(left - right));
+      left = right = 0;
+    }
+    left += len;
+    right += other->second;
+    last = key.first;
+  }
+  return std::max(worst, std::abs(left - right));
+}
+
+double min_turn_radius(const Ribbon& r, const Layout& layout) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const FlatPiece& piece : layout.pieces) {
+    const std::size_t m = piece.outline.size();
+    for (std::size_t i = 0; i < m; ++i) {
+      const int ia = piece.outline[(i + m - 1) % m], ib = piece.outline[i], ic = piece.outline[(i + 1) % m];
+      const RibbonVertex& v = r.vertices[std::size_t(piece.vertices[std::size_t(ib)])];
+      const RibbonVertex& va = r.vertices[std::size_t(piece.vertices[std::size_t(ia)])];
+      const RibbonVertex& vc = r.vertices[std::size_t(piece.vertices[std::size_t(ic)])];
+      if (v.side == RibbonSide::open || va.side != v.side || vc.side != v.side) continue;
+      const Eigen::Vector2d a = piece.positions[std::size_t(ia)], b = piece.positions[std::size_t(ib)],
+                            c = piece.positions[std::size_t(ic)];
+      const double cross = std::abs((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
+      if (cross <= 0) continue;
+      best = std::min(best, (b - a).norm() * (c - b).norm() * (c - a).norm() / (2 * cross));
+    }
+  }
+  return std::isfinite(best) ? best : 0;
+}
+
+json ribbon_report(const PipelineResult& run) {
+  const RibbonMetrics& m = run.ribbon_metrics;
+  return json{{"triangles", m.triangles},
+              {"vertices", run.ribbon.vertices.size()},
+              {"interior_vertices", m.interior_vertices},
+              {"rulings", run.ribbon.rulings.size()},
+              {"fill_regions", run.ribbon.fill_regions},
+              {"width_mm", run.width_mm},
+              {"width_mean_mm", m.width_mean},
+              {"width_cv", m.width_cv},
+              {"min_turn_radius_mm", min_turn_radius(run.ribbon, run.layout)},
+              {"hausdorff_mm", m.hausdorff},
+              {"hausdorff_rel", m.hausdorff / m.bbox_diagonal},
+              {"mean_distance_rel", m.mean_distance / m.bbox_diagonal}};
+}
+
+json unfold_report(const PipelineResult& run) {
+  const Layout& l = run.layout;
+  int ruling_cuts = 0;
+  for (const PieceCut& c : l.cuts) ruling_cuts += c.ruling;
+  return json{{"max_edge_error_mm", l.max_edge_error},
+              {"pieces", l.pieces.size()},
+              {"sheets", l.sheets},
+              {"utilization", l.utilization},
+              {"bed_mm", {l.sheet_width, l.sheet_height}},
+              {"cuts", l.cuts.size()},
+              {"cuts_at_rulings", ruling_cuts},
+              {"overlap_cuts", l.overlap_cuts},
+              {"bed_cuts", l.bed_cuts},
+              {"flipped", l.flipped}};
+}
+
+json zipper_report(const PipelineResult& run) {
+  return json{{"length_mm", run.plan.zipper_length},
+              {"markers", run.plan.markers},
+              {"marker_spacing_mm", 50},
+              {"side_mismatch_mm", side_mismatch(run.ribbon, run.layout)}};
 }
 
 } // namespace zipit::cli

@@ -8,6 +8,7 @@
 #include "zipit/decomposition.hpp"
 #include "zipit/mesh.hpp"
 #include "zipit/parameterization.hpp"
+#include "zipit/pipeline.hpp"
 
 namespace zipit::cli {
 
@@ -23,5 +24,22 @@ nlohmann::json decomposition_report(const Decomposition& decomposition, const st
 /// constraint_residual, constraint_rows, redundant_rows, free_variables, and per cylinder its
 /// width l and height h.
 nlohmann::json param_report(const Parameterization& param);
+
+/// "spiral": length_mm, windings (per cylinder), spacing_mean_mm, spacing_cv, passing, kink_degrees,
+/// samples, lines.
+nlohmann::json spiral_report(const Spiral& spiral);
+
+/// "ribbon", "unfold" and "zipper" sections of a whole run (see ARCHITECTURE.md).
+nlohmann::json ribbon_report(const PipelineResult& run);
+nlohmann::json unfold_report(const PipelineResult& run);
+nlohmann::json zipper_report(const PipelineResult& run);
+
+/// The smallest radius of the flat outlines' zipper sides (circle through three consecutive
+/// outline points), mm.
+double min_turn_radius(const Ribbon& ribbon, const Layout& layout);
+
+/// Largest |left - right| flat length over the zipped spans (runs of the curve between turns
+/// and piece cuts), mm.
+double side_mismatch(const Ribbon& ribbon, const Layout& layout);
 
 } // namespace zipit::cli

@@ -1,0 +1,343 @@
+#include "zipit/ribbon.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <stdexcept>
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
+
+#include "zipit/decomposition.hpp"
+#include "zipit/error.hpp"
+#include "zipit/parameterization.hpp"
+#include "zipit/spiral.hpp"
+
+namespace zipit {
+
+namespace {
+
+using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
+using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
+
+Point_3 point(const Eigen::Vector3d& p) { return {p.x(), p.y(), p.z()}; }
+Eigen::Vector3d vec(const Point_3& p) { return {p.x(), p.y(), p.z()}; }
+
+// A polygon's triangulation without new vertices: CGAL's hole filling (2D CDT when the polygon
+// projects simply, else the 3D minimal-area search), or, should that fail, greedy ear cutting
+// by the shortest new edge.
+std::vector<std::array<int, 3>> fill_polygon(const std::vector<Eigen::Vector3d>& poly) {
+  const int k = int(poly.size());
+  std::vector<std::array<int, 3>> out;
+  if (k == 3) return {{0, 1, 2}};
+  std::vector<Point_3> pts;
+  for (const auto& p : poly) pts.push_back(point(p));
+  std::vector<CGAL::Triple<int, int, int>> patch;
+  CGAL::Polygon_mesh_processing::triangulate_hole_polyline(pts, std::back_inserter(patch));
+  if (int(patch.size()) == k - 2) {
+    for (const auto& t : patch) out.push_back({t.first, t.second, t.third});
+    return out;
+  }
+  std::vector<int> ring(static_cast<std::size_t>(k));
+  for (int i = 0; i < k; ++i) ring[std::size_t(i)] = i;
+  while (ring.size() > 3) {
+    std::size_t best = 0;
+    double shortest = 1e300;
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      const int a = ring[(i + ring.size() - 1) % ring.size()], c = ring[(i + 1) % ring.size()];
+      const double len = (poly[std::size_t(a)] - poly[std::size_t(c)]).norm();
+      if (len < shortest) shortest = len, best = i;
+    }
+    out.push_back({ring[(best + ring.size() - 1) % ring.size()], ring[best], ring[(best + 1) % ring.size()]});
+    ring.erase(ring.begin() + long(best));
+  }
+  out.push_back({ring[0], ring[1], ring[2]});
+  return out;
+}
+
+} // namespace
+
+Eigen::MatrixXd Ribbon::V() const {
+  Eigen::MatrixXd v(Eigen::Index(vertices.size()), 3);
+  for (std::size_t i = 0; i < vertices.size(); ++i) v.row(Eigen::Index(i)) = vertices[i].position.transpose();
+  return v;
+}
+
+Eigen::MatrixXi Ribbon::F() const {
+  Eigen::MatrixXi f(Eigen::Index(triangles.size()), 3);
+  for (std::size_t i = 0; i < triangles.size(); ++i) {
+    for (int k = 0; k < 3; ++k) f(Eigen::Index(i), k) = triangles[i][std::size_t(k)];
+  }
+  return f;
+}
+
+Mesh Ribbon::mesh() const {
+  Mesh m;
+  for (const auto& v : vertices) m.add_vertex(point(v.position));
+  for (const auto& t : triangles) {
+    if (m.add_face(Vertex(Mesh::size_type(t[0])), Vertex(Mesh::size_type(t[1])), Vertex(Mesh::size_type(t[2]))) ==
+        Mesh::null_face()) {
+      throw std::logic_error("ribbon: the triangulation is not a manifold disk");
+    }
+  }
+  return m;
+}
+
+Ribbon triangulate_ribbon(const RibbonBoundary& b, const Mesh* surface) {
+  const std::size_t n = b.cycle.size();
+  if (n < 3) throw Error("a ribbon boundary needs at least three vertices");
+  for (const auto& v : b.cycle) {
+    if (!v.position.allFinite()) throw Error("a ribbon boundary vertex has a non-finite position");
+  }
+  // Chords as intervals [a, b] of the cycle; non-crossing chords nest like brackets.
+  struct Chord {
+    std::size_t a, b;
+  };
+  std::vector<Chord> chords;
+  for (const auto& r : b.rulings) {
+    if (r[0] >= n || r[1] >= n || r[0] == r[1]) throw Error("a ruling names a vertex outside the ribbon boundary");
+    const std::size_t lo = std::min(r[0], r[1]), hi = std::max(r[0], r[1]);
+    if (hi - lo < 2 || (lo == 0 && hi == n - 1)) continue; // a boundary edge, not a chord
+    chords.push_back({lo, hi});
+  }
+  std::sort(chords.begin(), chords.end(), [](const Chord& x, const Chord& y) {
+    return x.a != y.a ? x.a < y.a : x.b > y.b;
+  });
+  chords.erase(std::unique(chords.begin(), chords.end(),
+                           [](const Chord& x, const Chord& y) { return x.a == y.a && x.b == y.b; }),
+               chords.end());
+  // Nesting tree: children[c + 1] lists the chords directly inside chord c (index 0: the root).
+  std::vector<std::vector<std::size_t>> children(chords.size() + 1);
+  std::vector<std::size_t> stack;
+  for (std::size_t c = 0; c < chords.size(); ++c) {
+    while (!stack.empty() && chords[stack.back()].b <= chords[c].a) stack.pop_back();
+    if (!stack.empty() && chords[c].b > chords[stack.back()].b) {
+      throw Error("two rulings of the ribbon cross each other");
+    }
+    children[stack.empty() ? 0 : stack.back() + 1].push_back(c);
+    stack.push_back(c);
+  }
+
+  Ribbon rb;
+  rb.vertices = b.cycle;
+  std::unique_ptr<Tree> tree;
+  if (surface) {
+    tree = std::make_unique<Tree>(faces(*surface).first, faces(*surface).second, *surface);
+    tree->accelerate_distance_queries();
+  }
+  auto add = [&](int x, int y, int z) {
+    std::array<int, 3> t{x, y, z};
+    std::sort(t.begin(), t.end()); // cycle order: consistent orientation
+    rb.triangles.push_back(t);
+  };
+  auto region = [&](std::size_t node, std::size_t first, std::size_t last, bool closed_by_chord) {
+    std::vector<std::size_t> poly;
+    std::size_t at = first;
+    for (std::size_t c : children[node]) {
+      for (std::size_t i = at; i <= chords[c].a; ++i) poly.push_back(i);
+      at = chords[c].b;
+    }
+    for (std::size_t i = at; i <= last; ++i) poly.push_back(i);
+    (void)closed_by_chord;
+    if (poly.size() < 3) return;
+    if (poly.size() == 4) {
+      // Between two rulings: (a, a+1, b-1, b) with chord (a, b) and the child chord (a+1, b-1).
+      const auto P = [&](std::size_t i) { return rb.vertices[poly[i]].position; };
+      bool first_diagonal = (P(0) - P(2)).norm() < (P(1) - P(3)).norm();
+      if (tree) {
+        const double d02 = std::sqrt(CGAL::to_double(tree->squared_distance(point(0.5 * (P(0) + P(2))))));
+        const double d13 = std::sqrt(CGAL::to_double(tree->squared_distance(point(0.5 * (P(1) + P(3))))));
+        first_diagonal = d02 < d13;
+      }
+      const int v0 = int(poly[0]), v1 = int(poly[1]), v2 = int(poly[2]), v3 = int(poly[3]);
+      if (first_diagonal) {
+        add(v0, v1, v2);
+        add(v0, v2, v3);
+      } else {
+        add(v0, v1, v3);
+        add(v1, v2, v3);
+      }
+      if (node != 0 && !children[node].empty()) ++rb.quads; else ++rb.fill_regions, rb.fill_triangles += 2;
+      return;
+    }
+    if (poly.size() == 3) {
+      add(int(poly[0]), int(poly[1]), int(poly[2]));
+      return;
+    }
+    std::vector<Eigen::Vector3d> pts;
+    for (std::size_t i : poly) pts.push_back(rb.vertices[i].position);
+    const auto tris = fill_polygon(pts);
+    for (const auto& t : tris) add(int(poly[std::size_t(t[0])]), int(poly[std::size_t(t[1])]), int(poly[std::size_t(t[2])]));
+    ++rb.fill_regions;
+    rb.fill_triangles += tris.size();
+  };
+  region(0, 0, n - 1, false);
+  for (std::size_t c = 0; c < chords.size(); ++c) region(c + 1, chords[c].a, chords[c].b, true);
+  for (const Chord& c : chords) rb.rulings.push_back({c.a, c.b});
+  if (rb.triangles.size() != n - 2) {
+    throw std::logic_error("ribbon: " + std::to_string(rb.triangles.size()) + " triangles for a polygon of " +
+                           std::to_string(n) + " vertices");
+  }
+  return rb;
+}
+
+RibbonBoundary ribbon_boundary(const Decomposition& d, const Parameterization& param, const Spiral& s) {
+  RibbonBoundary b;
+  const std::size_t N = s.points.size();
+  if (N < 2) throw Error("the spiral has fewer than two points");
+  std::vector<std::size_t> left_at(N), right_at(N);
+  auto side_vertex = [&](std::size_t i, RibbonSide side) {
+    RibbonVertex v;
+    v.position = s.points[i].position;
+    v.side = side;
+    v.curve_point = int(i);
+    v.arc_length = s.points[i].arc_length;
+    (side == RibbonSide::left ? left_at : right_at)[i] = b.cycle.size();
+    b.cycle.push_back(v);
+  };
+  // Vertices of cylinder c's open loop (bottom: walked +x) or far loop (top, for a lone tube's
+  // second open end: walked -x) strictly between x_from and x_to along that direction.
+  auto loop_arc = [&](int c, bool bottom, double x_from, double x_to, bool full) {
+    const Cylinder& cyl = d.cylinders[std::size_t(c)];
+    const auto& uv = param.cylinders[std::size_t(c)].uv;
+    const double l = param.cylinders[std::size_t(c)].width;
+    const std::vector<Vertex>& loop = bottom ? cyl.cut.open_loop : cyl.cut.far_loop;
+    const double dir = bottom ? 1 : -1;
+    auto offset = [&](double x) {
+      const double v = std::fmod(dir * (x - x_from), l);
+      return v < 0 ? v + l : v;
+    };
+    const double span = full ? l : offset(x_to);
+    const double eps = 1e-9 * l;
+    std::vector<std::pair<double, Vertex>> pts;
+    for (std::size_t k = 0; k + 1 < loop.size(); ++k) { // the last is the first's seam copy
+      const double o = offset(uv[loop[k].idx()].x());
+      if (o > eps && o < span - eps) pts.push_back({o, loop[k]});
+    }
+    std::sort(pts.begin(), pts.end());
+    for (const auto& [o, v] : pts) {
+      RibbonVertex rv;
+      const Point_3& p = cyl.cut.mesh.point(v);
+      rv.position = vec(p);
+      b.cycle.push_back(rv);
+    }
+  };
+  auto on_bottom = [&](std::size_t i) {
+    const int c = s.points[i].cylinder;
+    const double y0 = param.cylinders[std::size_t(c)].uv[d.cylinders[std::size_t(c)].cut.open_loop[0].idx()].y();
+    return std::abs(s.points[i].uv.y() - y0) < 1e-6 * param.cylinders[std::size_t(c)].width;
+  };
+  // Left side, start to end.
+  for (std::size_t i = 0; i < N; ++i) {
+    side_vertex(i, RibbonSide::left);
+    if (s.is_turn(i)) loop_arc(s.points[i].cylinder, true, s.points[i].uv.x(), s.points[i + 1].uv.x(), false);
+  }
+  // Around the end's open loop.
+  const bool end_bottom = on_bottom(N - 1);
+  loop_arc(s.points[N - 1].cylinder, end_bottom, s.points[N - 1].uv.x(), s.points[N - 1].uv.x(), true);
+  // Right side, end to start.
+  for (std::size_t i = N; i-- > 0;) {
+    side_vertex(i, RibbonSide::right);
+    if (i > 0 && s.is_turn(i - 1)) {
+      loop_arc(s.points[i].cylinder, true, s.points[i].uv.x(), s.points[i - 1].uv.x(), false);
+    }
+  }
+  loop_arc(s.points[0].cylinder, on_bottom(0), s.points[0].uv.x(), s.points[0].uv.x(), true);
+
+  // Rulings: from the lower sample's upper side to the upper sample's lower side. The left
+  // normal of a line with direction (dx, dy) is (-dy, dx): the left side is up where dx > 0.
+  for (const SpiralRuling& r : s.rulings) {
+    auto up_is_left = [&](std::size_t i) {
+      const SpiralLine& ln = s.lines[std::size_t(s.points[i].line)];
+      return ln.end.x() > ln.start.x();
+    };
+    const std::size_t a = up_is_left(r.lower) ? left_at[r.lower] : right_at[r.lower];
+    const std::size_t c = up_is_left(r.upper) ? right_at[r.upper] : left_at[r.upper];
+    b.rulings.push_back({a, c});
+  }
+  return b;
+}
+
+Ribbon make_ribbon(const Mesh& mesh, const Decomposition& d, const Parameterization& param, const Spiral& s) {
+  return triangulate_ribbon(ribbon_boundary(d, param, s), &mesh);
+}
+
+namespace {
+
+// Deterministic area-weighted samples: a barycentric grid per triangle.
+std::vector<Point_3> samples_on(const std::vector<std::array<Eigen::Vector3d, 3>>& tris, std::size_t want) {
+  double total = 0;
+  for (const auto& t : tris) total += 0.5 * (t[1] - t[0]).cross(t[2] - t[0]).norm();
+  std::vector<Point_3> out;
+  for (const auto& t : tris) {
+    const double area = 0.5 * (t[1] - t[0]).cross(t[2] - t[0]).norm();
+    const double share = total > 0 ? area / total * double(want) : 0;
+    int r = 1;
+    while (r * (r + 1) / 2 < share) ++r;
+    for (int i = 0; i < r; ++i) {
+      for (int j = 0; i + j < r; ++j) {
+        const double u = (i + 1.0 / 3) / r, v = (j + 1.0 / 3) / r;
+        out.push_back(point((1 - u - v) * t[0] + u * t[1] + v * t[2]));
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<std::array<Eigen::Vector3d, 3>> triangles_of(const Mesh& m) {
+  std::vector<std::array<Eigen::Vector3d, 3>> out;
+  for (Face f : m.faces()) {
+    std::array<Eigen::Vector3d, 3> t;
+    int k = 0;
+    for (Vertex v : CGAL::vertices_around_face(m.halfedge(f), m)) t[std::size_t(k++)] = vec(m.point(v));
+    out.push_back(t);
+  }
+  return out;
+}
+
+} // namespace
+
+RibbonMetrics measure_ribbon(const Ribbon& ribbon, const Mesh& surface, std::size_t samples) {
+  RibbonMetrics m;
+  m.triangles = ribbon.triangles.size();
+  const Mesh rm = ribbon.mesh();
+  for (Vertex v : rm.vertices()) m.interior_vertices += !rm.is_border(v, false);
+  double sum = 0, sum2 = 0;
+  for (const auto& r : ribbon.rulings) {
+    const double len = (ribbon.vertices[r[0]].position - ribbon.vertices[r[1]].position).norm();
+    sum += len;
+    sum2 += len * len;
+  }
+  if (!ribbon.rulings.empty()) {
+    const double k = double(ribbon.rulings.size());
+    m.width_mean = sum / k;
+    m.width_cv = std::sqrt(std::max(0.0, sum2 / k - m.width_mean * m.width_mean)) / m.width_mean;
+  }
+  const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(surface);
+  m.bbox_diagonal = std::sqrt(std::pow(box.xmax() - box.xmin(), 2) + std::pow(box.ymax() - box.ymin(), 2) +
+                              std::pow(box.zmax() - box.zmin(), 2));
+  // Ribbon -> surface and surface -> ribbon, each from its own samples.
+  Tree to_surface(faces(surface).first, faces(surface).second, surface);
+  to_surface.accelerate_distance_queries();
+  Tree to_ribbon(faces(rm).first, faces(rm).second, rm);
+  to_ribbon.accelerate_distance_queries();
+  double mean = 0, worst = 0;
+  const auto from_ribbon = samples_on(triangles_of(rm), samples);
+  for (const Point_3& p : from_ribbon) {
+    const double dist = std::sqrt(CGAL::to_double(to_surface.squared_distance(p)));
+    mean += dist;
+    worst = std::max(worst, dist);
+  }
+  for (const Point_3& p : samples_on(triangles_of(surface), samples)) {
+    worst = std::max(worst, std::sqrt(CGAL::to_double(to_ribbon.squared_distance(p))));
+  }
+  m.hausdorff = worst;
+  m.mean_distance = from_ribbon.empty() ? 0 : mean / double(from_ribbon.size());
+  return m;
+}
+
+} // namespace zipit
