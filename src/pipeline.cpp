@@ -85,7 +85,7 @@ PipelineResult run_pipeline(const Mesh& input, const PipelineOptions& o) {
 
   t = start("ribbon");
   r.ribbon = make_ribbon(r.mesh, r.decomposition, r.param, r.spiral);
-  r.ribbon_metrics = measure_ribbon(r.ribbon, r.mesh);
+  r.ribbon_metrics = measure_ribbon(r.ribbon, r.mesh, 20000, r.decomposition.face_cylinder);
   r.seconds["ribbon"] = lap(t);
 
   t = start("unfold");

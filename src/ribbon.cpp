@@ -288,9 +288,10 @@ std::vector<Point_3> samples_on(const std::vector<std::array<Eigen::Vector3d, 3>
   return out;
 }
 
-std::vector<std::array<Eigen::Vector3d, 3>> triangles_of(const Mesh& m) {
+std::vector<std::array<Eigen::Vector3d, 3>> triangles_of(const Mesh& m, const std::vector<int>& keep = {}) {
   std::vector<std::array<Eigen::Vector3d, 3>> out;
   for (Face f : m.faces()) {
+    if (!keep.empty() && keep[f.idx()] < 0) continue;
     std::array<Eigen::Vector3d, 3> t;
     int k = 0;
     for (Vertex v : CGAL::vertices_around_face(m.halfedge(f), m)) t[std::size_t(k++)] = vec(m.point(v));
@@ -301,7 +302,8 @@ std::vector<std::array<Eigen::Vector3d, 3>> triangles_of(const Mesh& m) {
 
 } // namespace
 
-RibbonMetrics measure_ribbon(const Ribbon& ribbon, const Mesh& surface, std::size_t samples) {
+RibbonMetrics measure_ribbon(const Ribbon& ribbon, const Mesh& surface, std::size_t samples,
+                             const std::vector<int>& face_cylinder) {
   RibbonMetrics m;
   m.triangles = ribbon.triangles.size();
   const Mesh rm = ribbon.mesh();
@@ -332,7 +334,7 @@ RibbonMetrics measure_ribbon(const Ribbon& ribbon, const Mesh& surface, std::siz
     mean += dist;
     worst = std::max(worst, dist);
   }
-  for (const Point_3& p : samples_on(triangles_of(surface), samples)) {
+  for (const Point_3& p : samples_on(triangles_of(surface, face_cylinder), samples)) {
     worst = std::max(worst, std::sqrt(CGAL::to_double(to_ribbon.squared_distance(p))));
   }
   m.hausdorff = worst;

@@ -87,6 +87,7 @@ void UnfoldOptions::validate() const {
     throw Error("the sheet margin must be >= 0 and leave room on the bed");
   }
   if (ruling_search < 0) throw Error("ruling_search must be >= 0");
+  if (!(piece_height > 0 && piece_height <= 1)) throw Error("piece_height must be in (0, 1]");
 }
 
 bool triangles_overlap(const std::array<Eigen::Vector2d, 3>& a, const std::array<Eigen::Vector2d, 3>& b) {
@@ -228,7 +229,7 @@ Layout unfold(const Ribbon& ribbon, const UnfoldOptions& options) {
       const int u = tt[std::size_t(k)], v = tt[std::size_t((k + 1) % 3)], w = tt[std::size_t((k + 2) % 3)];
       const Eigen::Vector2d pw = apex(pos[std::size_t(local(u))], pos[std::size_t(local(v))], len3(u, w), len3(v, w));
       const std::array<Eigen::Vector2d, 3> tri{pos[std::size_t(local(u))], pos[std::size_t(local(v))], pw};
-      bool ok = ext.fits_with(pw, W, H);
+      bool ok = ext.fits_with(pw, W, H * options.piece_height);
       bool overlap = false;
       if (ok) {
         for_cells(tri, [&](std::uint64_t key) {
@@ -297,7 +298,8 @@ Layout unfold(const Ribbon& ribbon, const UnfoldOptions& options) {
     }
 
     // Settle the piece: rotate into its best bed frame, collect triangles and the outline.
-    const int k = std::max(0, ext.fit(W, H));
+    int k = ext.fit(W, H * options.piece_height);
+    if (k < 0) k = std::max(0, ext.fit(W, H)); // a root triangle taller than the band
     const double c = Extents::cs(k, false), s = Extents::cs(k, true);
     for (auto& p : pos) p = Eigen::Vector2d(c * p.x() + s * p.y(), -s * p.x() + c * p.y());
     Eigen::Vector2d lo = pos[0];
@@ -347,55 +349,124 @@ Layout unfold(const Ribbon& ribbon, const UnfoldOptions& options) {
     }
   }
 
-  // Shelf packing, tallest pieces first, onto as few sheets as fit.
-  std::vector<int> by_height(layout.pieces.size());
-  for (std::size_t i = 0; i < by_height.size(); ++i) by_height[i] = int(i);
-  auto size_of = [&](const FlatPiece& p) {
-    Eigen::Vector2d hi = Eigen::Vector2d::Zero();
-    for (const auto& q : p.positions) hi = hi.cwiseMax(q);
-    return hi;
-  };
-  std::stable_sort(by_height.begin(), by_height.end(), [&](int a, int b) {
-    return size_of(layout.pieces[std::size_t(a)]).y() > size_of(layout.pieces[std::size_t(b)]).y();
-  });
-  struct Shelf {
-    int sheet;
-    double y, height, x;
-  };
-  std::vector<Shelf> shelves;
-  std::vector<double> sheet_top;
+  // Nesting on a raster of the sheets: largest pieces first, each at the lowest, then leftmost
+  // free place on the first sheet where it fits, in any quarter turn that keeps it inside the
+  // bed. Pieces are long curved strips, so boxes would waste most of the sheet.
   const double m = options.margin;
-  for (int i : by_height) {
-    FlatPiece& p = layout.pieces[std::size_t(i)];
-    const Eigen::Vector2d sz = size_of(p);
-    Shelf* home = nullptr;
-    for (Shelf& s : shelves) {
-      if (s.x + sz.x() <= options.bed_width - m + 1e-9 && sz.y() <= s.height + 1e-9) {
-        home = &s;
-        break;
+  const double cell_mm = std::max(0.5, std::sqrt(W * H / 60000.0));
+  const int nx = int(std::ceil(W / cell_mm)) + 1, ny = int(std::ceil(H / cell_mm)) + 1;
+  const int gap = int(std::ceil(m / cell_mm));
+  std::vector<std::vector<char>> sheets_occupied;
+  std::vector<int> by_area(layout.pieces.size());
+  for (std::size_t i = 0; i < by_area.size(); ++i) by_area[i] = int(i);
+  std::stable_sort(by_area.begin(), by_area.end(),
+                   [&](int a, int b) { return layout.pieces[std::size_t(a)].area > layout.pieces[std::size_t(b)].area; });
+  for (int i : by_area) {
+    FlatPiece& piece = layout.pieces[std::size_t(i)];
+    struct Shape {
+      std::vector<Eigen::Vector2d> pos;    // turned, lower-left at the origin
+      std::vector<std::pair<int, int>> own;  // cells the piece covers
+      std::vector<std::pair<int, int>> keep; // the same grown by the gap: must be free
+      int w = 0, h = 0;
+      int max_x = 0, max_y = 0; // last lower-left cell that keeps the piece inside the bed
+    };
+    std::vector<Shape> shapes;
+    for (int turn = 0; turn < 4; ++turn) {
+      const double c = std::cos(turn * pi / 2), sn = std::sin(turn * pi / 2);
+      Shape sh;
+      Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
+      for (const auto& p : piece.positions) {
+        sh.pos.emplace_back(c * p.x() - sn * p.y(), sn * p.x() + c * p.y());
+        lo = lo.cwiseMin(sh.pos.back()), hi = hi.cwiseMax(sh.pos.back());
       }
-    }
-    if (!home) {
-      int sheet = -1;
-      for (std::size_t k = 0; k < sheet_top.size(); ++k) {
-        if (sheet_top[k] + sz.y() <= options.bed_height - m + 1e-9) {
-          sheet = int(k);
-          break;
+      if (hi.x() - lo.x() > W || hi.y() - lo.y() > H) continue;
+      for (auto& p : sh.pos) p -= lo;
+      sh.w = int(std::floor((hi.x() - lo.x()) / cell_mm)) + 1;
+      sh.h = int(std::floor((hi.y() - lo.y()) / cell_mm)) + 1;
+      sh.max_x = int(std::floor((W - (hi.x() - lo.x())) / cell_mm));
+      sh.max_y = int(std::floor((H - (hi.y() - lo.y())) / cell_mm));
+      if (sh.max_x < 0 || sh.max_y < 0) continue;
+      // Exact coverage per row band: the x range of each triangle within the band.
+      std::vector<char> mask(std::size_t(sh.w) * std::size_t(sh.h), 0);
+      for (const auto& t : piece.local_triangles) {
+        const Eigen::Vector2d q[3] = {sh.pos[std::size_t(t[0])], sh.pos[std::size_t(t[1])], sh.pos[std::size_t(t[2])]};
+        const double ylo = std::min({q[0].y(), q[1].y(), q[2].y()}), yhi = std::max({q[0].y(), q[1].y(), q[2].y()});
+        for (int row = int(ylo / cell_mm); row <= std::min(sh.h - 1, int(yhi / cell_mm)); ++row) {
+          const double y0 = std::max(ylo, row * cell_mm), y1 = std::min(yhi, (row + 1) * cell_mm);
+          double xlo = 1e300, xhi = -1e300;
+          for (int e = 0; e < 3; ++e) {
+            const Eigen::Vector2d a = q[e], b = q[(e + 1) % 3];
+            if (a.y() >= y0 && a.y() <= y1) xlo = std::min(xlo, a.x()), xhi = std::max(xhi, a.x());
+            for (double y : {y0, y1}) {
+              if ((a.y() - y) * (b.y() - y) < 0) {
+                const double x = a.x() + (y - a.y()) / (b.y() - a.y()) * (b.x() - a.x());
+                xlo = std::min(xlo, x), xhi = std::max(xhi, x);
+              }
+            }
+          }
+          if (xlo > xhi) continue;
+          for (int col = std::max(0, int(xlo / cell_mm)); col <= std::min(sh.w - 1, int(xhi / cell_mm)); ++col) {
+            mask[std::size_t(row) * std::size_t(sh.w) + std::size_t(col)] = 1;
+          }
         }
       }
-      if (sheet < 0) {
-        sheet = int(sheet_top.size());
-        sheet_top.push_back(m);
+      std::vector<char> grown(mask.size(), 0);
+      for (int y = 0; y < sh.h; ++y) {
+        for (int x = 0; x < sh.w; ++x) {
+          if (!mask[std::size_t(y) * std::size_t(sh.w) + std::size_t(x)]) continue;
+          sh.own.push_back({x, y});
+          for (int dy = -gap; dy <= gap; ++dy) {
+            for (int dx = -gap; dx <= gap; ++dx) {
+              const int gx = x + dx, gy = y + dy;
+              if (gx >= 0 && gy >= 0 && gx < sh.w && gy < sh.h) grown[std::size_t(gy) * std::size_t(sh.w) + std::size_t(gx)] = 1;
+            }
+          }
+        }
       }
-      shelves.push_back({sheet, sheet_top[std::size_t(sheet)], sz.y(), m});
-      sheet_top[std::size_t(sheet)] += sz.y() + m;
-      home = &shelves.back();
+      for (int y = 0; y < sh.h; ++y)
+        for (int x = 0; x < sh.w; ++x)
+          if (grown[std::size_t(y) * std::size_t(sh.w) + std::size_t(x)]) sh.keep.push_back({x, y});
+      // Test the cells far from the first ones early: collisions show up sooner.
+      std::stable_partition(sh.keep.begin(), sh.keep.end(), [](const std::pair<int, int>& c) { return (c.first + c.second) % 7 == 0; });
+      shapes.push_back(std::move(sh));
     }
-    p.sheet = home->sheet;
-    for (auto& q : p.positions) q += Eigen::Vector2d(home->x, home->y);
-    home->x += sz.x() + m;
+    if (shapes.empty()) throw std::logic_error("unfold: a piece does not fit the bed in any turn");
+    auto free_at = [&](const std::vector<char>& occ, const Shape& sh, int x, int y) {
+      for (const auto& [cx, cy] : sh.keep) {
+        if (occ[std::size_t(y + cy) * std::size_t(nx) + std::size_t(x + cx)]) return false;
+      }
+      return true;
+    };
+    bool placed = false;
+    for (std::size_t sheet = 0; !placed; ++sheet) {
+      if (sheet == sheets_occupied.size()) sheets_occupied.emplace_back(std::size_t(nx) * std::size_t(ny), 0);
+      std::vector<char>& occ = sheets_occupied[sheet];
+      // Lowest row first, then leftmost, over all turns.
+      int best_y = ny, best_x = nx;
+      const Shape* best = nullptr;
+      for (const Shape& sh : shapes) {
+        for (int y = 0; y <= sh.max_y && y <= best_y; ++y) {
+          bool found = false;
+          for (int x = 0; x <= sh.max_x; ++x) {
+            if (y == best_y && x >= best_x) break;
+            if (free_at(occ, sh, x, y)) {
+              best_y = y, best_x = x, best = &sh;
+              found = true;
+              break;
+            }
+          }
+          if (found) break;
+        }
+      }
+      if (!best) continue;
+      for (const auto& [cx, cy] : best->own) occ[std::size_t(best_y + cy) * std::size_t(nx) + std::size_t(best_x + cx)] = 1;
+      piece.positions = best->pos;
+      for (auto& q : piece.positions) q += Eigen::Vector2d(m + best_x * cell_mm, m + best_y * cell_mm);
+      piece.sheet = int(sheet);
+      placed = true;
+    }
   }
-  layout.sheets = int(sheet_top.size());
+  layout.sheets = int(sheets_occupied.size());
   layout.sheet_width = options.bed_width;
   layout.sheet_height = options.bed_height;
   double area = 0;

@@ -88,7 +88,10 @@ struct RibbonMetrics {
   double bbox_diagonal = 0;              ///< of the surface, for the relative figures
 };
 
-/// Distances are sampled at about `samples` points on each of the two meshes.
-RibbonMetrics measure_ribbon(const Ribbon& ribbon, const Mesh& surface, std::size_t samples = 20000);
+/// Distances are sampled at about `samples` points on each of the two meshes. Faces of `surface`
+/// with `face_cylinder[f] < 0` (removed by the decomposition: holes the user opened) are not
+/// sampled, since the ribbon is not meant to cover them; empty means every face counts.
+RibbonMetrics measure_ribbon(const Ribbon& ribbon, const Mesh& surface, std::size_t samples = 20000,
+                             const std::vector<int>& face_cylinder = {});
 
 } // namespace zipit

@@ -23,6 +23,10 @@ struct UnfoldOptions {
   double margin = 5;  ///< free border of every sheet and gap between pieces, mm
   /// How many triangles a cut may move back towards the piece's start to land on a ruling.
   int ruling_search = 64;
+  /// Pieces grow until their turned bounding box no longer fits bed width x (this fraction of
+  /// the bed height): curved strips as long as the bed but only part of its height nest several
+  /// to a sheet, where pieces spanning the bed's diagonal would each take a sheet of their own.
+  double piece_height = 0.25;
   void validate() const; ///< throws zipit::Error
 };
 
