@@ -11,3 +11,12 @@ if(ZIPIT_BUILD_TESTS)
   set_tests_properties(example_mesh_info PROPERTIES PASS_REGULAR_EXPRESSION "boundary_loops 3\ngenus 0")
   add_test(NAME example_parameterize_mesh COMMAND example_parameterize_mesh)
 endif()
+
+foreach(example spiral_on_tube t_shape_end_to_end own_ribbon)
+  add_executable(example_${example} ${example}.cpp)
+  target_link_libraries(example_${example} PRIVATE zipit::zipit)
+  if(ZIPIT_BUILD_TESTS)
+    # Each exits non-zero when the property it prints does not hold.
+    add_test(NAME example_${example} COMMAND example_${example})
+  endif()
+endforeach()

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# The main job on the bundled default model: builds the zipit program and runs it on the paper's
-# T shape in data/ (with its three-cylinder labelling), writing the outputs to zipit-out/ (or the
-# folder given as the first argument).
+# The main job on the bundled default model: builds the zipit program and runs `zipit make` on
+# the paper's T shape in data/ (with its three-cylinder labelling), writing the cut plans and
+# everything else into zipit-out/ (or the folder given as the first argument).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build="${ZIPIT_BUILD_DIR:-$root/build}"
@@ -11,5 +11,6 @@ out="${1:-zipit-out}"
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$build" --target zipit_cli -j "$(nproc)"
 
-"$build/bin/zipit" param "$root/data/t_shape.off" --labels "$root/data/t_shape.labels" --out "$out"
-echo "zipit: open $out/param.svg to see the flattened cylinders; $out/report.json has the figures"
+"$build/bin/zipit" make "$root/data/t_shape.off" --labels "$root/data/t_shape.labels" --out "$out"
+echo "zipit: the laser-cut plans are $out/sheet-NN.svg (and .dxf); open $out/preview.svg to see"
+echo "       the zipped ribbon next to the plan; $out/report.json has every figure"

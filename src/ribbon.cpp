@@ -10,7 +10,9 @@
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include "zipit/decomposition.hpp"
 #include "zipit/error.hpp"
@@ -27,9 +29,50 @@ using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
 Point_3 point(const Eigen::Vector3d& p) { return {p.x(), p.y(), p.z()}; }
 Eigen::Vector3d vec(const Point_3& p) { return {p.x(), p.y(), p.z()}; }
 
-// A polygon's triangulation without new vertices: CGAL's hole filling (2D CDT when the polygon
-// projects simply, else the 3D minimal-area search), or, should that fail, greedy ear cutting
-// by the shortest new edge.
+// A constrained Delaunay triangulation of a simple polygon given in the plane, using only its
+// vertices; empty if the polygon is not simple (then the triangle count would be off).
+std::vector<std::array<int, 3>> cdt_polygon(const std::vector<Eigen::Vector2d>& poly) {
+  using Vb = CGAL::Triangulation_vertex_base_with_info_2<int, Kernel>;
+  using Fb = CGAL::Constrained_triangulation_face_base_2<Kernel>;
+  using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+  using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds, CGAL::No_constraint_intersection_tag>;
+  const int k = int(poly.size());
+  Cdt cdt;
+  std::vector<Cdt::Vertex_handle> vh;
+  try {
+    for (int i = 0; i < k; ++i) {
+      vh.push_back(cdt.insert(Point_2(poly[std::size_t(i)].x(), poly[std::size_t(i)].y())));
+      vh.back()->info() = i;
+    }
+    if (int(cdt.number_of_vertices()) != k) return {}; // two vertices at one point
+    for (int i = 0; i < k; ++i) cdt.insert_constraint(vh[std::size_t(i)], vh[std::size_t((i + 1) % k)]);
+  } catch (const std::exception&) {
+    return {}; // crossing edges
+  }
+  // Inside = reached from the infinite face by crossing an odd number of constraints.
+  std::map<Cdt::Face_handle, int> depth;
+  std::vector<Cdt::Face_handle> todo{cdt.infinite_face()};
+  depth[cdt.infinite_face()] = 0;
+  for (std::size_t at = 0; at < todo.size(); ++at) {
+    const Cdt::Face_handle f = todo[at];
+    for (int e = 0; e < 3; ++e) {
+      const Cdt::Face_handle g = f->neighbor(e);
+      if (depth.count(g)) continue;
+      depth[g] = depth[f] + (cdt.is_constrained({f, e}) ? 1 : 0);
+      todo.push_back(g);
+    }
+  }
+  std::vector<std::array<int, 3>> out;
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+    if (depth[f] % 2 == 1) out.push_back({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()});
+  }
+  if (int(out.size()) != k - 2) return {};
+  return out;
+}
+
+// A polygon's triangulation without new vertices: CGAL's 3D hole filling (minimal area over the
+// 3D Delaunay edges; no projection to a plane, which would fold a ring-shaped region into a
+// disk), or, should that fail, greedy ear cutting by the shortest new edge.
 std::vector<std::array<int, 3>> fill_polygon(const std::vector<Eigen::Vector3d>& poly) {
   const int k = int(poly.size());
   std::vector<std::array<int, 3>> out;
@@ -37,7 +80,9 @@ std::vector<std::array<int, 3>> fill_polygon(const std::vector<Eigen::Vector3d>&
   std::vector<Point_3> pts;
   for (const auto& p : poly) pts.push_back(point(p));
   std::vector<CGAL::Triple<int, int, int>> patch;
-  CGAL::Polygon_mesh_processing::triangulate_hole_polyline(pts, std::back_inserter(patch));
+  CGAL::Polygon_mesh_processing::triangulate_hole_polyline(
+      pts, std::back_inserter(patch),
+      CGAL::parameters::use_2d_constrained_delaunay_triangulation(false));
   if (int(patch.size()) == k - 2) {
     for (const auto& t : patch) out.push_back({t.first, t.second, t.third});
     return out;
@@ -168,9 +213,31 @@ Ribbon triangulate_ribbon(const RibbonBoundary& b, const Mesh* surface) {
       add(int(poly[0]), int(poly[1]), int(poly[2]));
       return;
     }
-    std::vector<Eigen::Vector3d> pts;
-    for (std::size_t i : poly) pts.push_back(rb.vertices[i].position);
-    const auto tris = fill_polygon(pts);
+    // In one cylinder's domain, unwrapped along the polygon, if all its vertices lie there.
+    std::vector<std::array<int, 3>> tris;
+    const int c = rb.vertices[poly[0]].cylinder;
+    bool one_chart = c >= 0 && std::size_t(c) < b.periods.size();
+    for (std::size_t i : poly) one_chart = one_chart && rb.vertices[i].cylinder == c;
+    if (one_chart) {
+      const double l = b.periods[std::size_t(c)];
+      std::vector<Eigen::Vector2d> flat{rb.vertices[poly[0]].uv};
+      for (std::size_t i = 1; i <= poly.size(); ++i) {
+        const Eigen::Vector2d q = rb.vertices[poly[i % poly.size()]].uv;
+        const double dx = q.x() - flat.back().x();
+        flat.emplace_back(flat.back().x() + dx - l * std::round(dx / l), q.y());
+      }
+      // The walk must close without going around the cylinder.
+      if ((flat.back() - flat.front()).norm() < 1e-9 * l) {
+        flat.pop_back();
+        tris = cdt_polygon(flat);
+      }
+      if (!tris.empty()) ++rb.fill_regions_uv;
+    }
+    if (tris.empty()) {
+      std::vector<Eigen::Vector3d> pts;
+      for (std::size_t i : poly) pts.push_back(rb.vertices[i].position);
+      tris = fill_polygon(pts);
+    }
     for (const auto& t : tris) add(int(poly[std::size_t(t[0])]), int(poly[std::size_t(t[1])]), int(poly[std::size_t(t[2])]));
     ++rb.fill_regions;
     rb.fill_triangles += tris.size();
@@ -187,6 +254,7 @@ Ribbon triangulate_ribbon(const RibbonBoundary& b, const Mesh* surface) {
 
 RibbonBoundary ribbon_boundary(const Decomposition& d, const Parameterization& param, const Spiral& s) {
   RibbonBoundary b;
+  b.periods = s.period;
   const std::size_t N = s.points.size();
   if (N < 2) throw Error("the spiral has fewer than two points");
   std::vector<std::size_t> left_at(N), right_at(N);
@@ -196,6 +264,8 @@ RibbonBoundary ribbon_boundary(const Decomposition& d, const Parameterization& p
     v.side = side;
     v.curve_point = int(i);
     v.arc_length = s.points[i].arc_length;
+    v.cylinder = s.points[i].cylinder;
+    v.uv = s.points[i].uv;
     (side == RibbonSide::left ? left_at : right_at)[i] = b.cycle.size();
     b.cycle.push_back(v);
   };
@@ -223,6 +293,8 @@ RibbonBoundary ribbon_boundary(const Decomposition& d, const Parameterization& p
       RibbonVertex rv;
       const Point_3& p = cyl.cut.mesh.point(v);
       rv.position = vec(p);
+      rv.cylinder = c;
+      rv.uv = uv[v.idx()];
       b.cycle.push_back(rv);
     }
   };

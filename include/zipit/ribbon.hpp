@@ -38,6 +38,10 @@ struct RibbonVertex {
   RibbonSide side = RibbonSide::open;
   int curve_point = -1;  ///< the curve sample it is a copy of (-1 on an open boundary)
   double arc_length = 0; ///< the zipper correspondence: the two copies of a sample share it
+  /// Where it lies in a parameter domain, if known: fill regions whose vertices all lie in one
+  /// cylinder are triangulated there (CDT in uv) rather than in 3D.
+  int cylinder = -1;
+  Eigen::Vector2d uv = Eigen::Vector2d::Zero();
 };
 
 /// The ribbon's boundary walked once, ribbon on the left, and chords across it.
@@ -45,6 +49,8 @@ struct RibbonBoundary {
   std::vector<RibbonVertex> cycle;
   /// Rulings as pairs of cycle indices. They must not cross each other.
   std::vector<std::array<std::size_t, 2>> rulings;
+  /// Per cylinder its period l (the uv domain repeats every l in x); empty without uv charts.
+  std::vector<double> periods;
 };
 
 /// A developable triangle mesh whose vertices are exactly the boundary cycle.
@@ -55,6 +61,7 @@ struct Ribbon {
   std::size_t quads = 0;         ///< regions between two consecutive rulings
   std::size_t fill_regions = 0;  ///< regions without ruling correspondence
   std::size_t fill_triangles = 0;
+  std::size_t fill_regions_uv = 0; ///< of those, triangulated by a CDT in a parameter domain
 
   /// 3D positions (n x 3) and triangles (m x 3), libigl style.
   Eigen::MatrixXd V() const;

@@ -128,6 +128,7 @@ json ribbon_report(const PipelineResult& run) {
               {"interior_vertices", m.interior_vertices},
               {"rulings", run.ribbon.rulings.size()},
               {"fill_regions", run.ribbon.fill_regions},
+              {"fill_regions_uv", run.ribbon.fill_regions_uv},
               {"width_mm", run.width_mm},
               {"width_mean_mm", m.width_mean},
               {"width_cv", m.width_cv},

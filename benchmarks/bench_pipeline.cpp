@@ -1,0 +1,58 @@
+// `zipit make` end to end, stage by stage: one JSON line per model with the seconds of every
+// stage, the total and the peak memory. Usage: bench_pipeline [MESH_DIR] (default: the cached
+// CGAL meshes); models missing from MESH_DIR are skipped with a note on stderr.
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "bench_util.hpp"
+#include "zipit/zipit.hpp"
+
+namespace fs = std::filesystem;
+
+int main(int argc, char** argv) {
+  fs::path dir = argc > 1 ? fs::path(argv[1]) : fs::path(std::getenv("HOME") ? std::getenv("HOME") : "") / ".cache/zipit/cgal-meshes";
+  struct Case {
+    std::string name;
+    int k; // 0: the T with its labels
+  };
+  for (const Case& c : {Case{"t_shape", 0}, Case{"bunny00", 6}, Case{"homer", 6}, Case{"cow", 6}}) {
+    zipit::PipelineOptions o;
+    zipit::Mesh mesh;
+    zipit::bench::Stopwatch read;
+    try {
+      if (c.k == 0) {
+        zipit::TShape tee = zipit::make_t_shape();
+        mesh = tee.mesh;
+        o.labels = tee.labels;
+      } else {
+        const fs::path file = dir / (c.name + ".off");
+        if (!fs::exists(file)) {
+          std::cerr << "bench_pipeline: " << file << " missing, skipped (scripts/fetch-test-data.sh)\n";
+          continue;
+        }
+        mesh = zipit::read_mesh(file).mesh;
+        o.auto_k = c.k;
+      }
+      const double seconds_read = read.seconds();
+      const zipit::PipelineResult r = zipit::run_pipeline(mesh, o);
+      nlohmann::json line{{"mesh", c.name},
+                          {"faces", mesh.number_of_faces()},
+                          {"cylinders", r.decomposition.cylinders.size()},
+                          {"read_s", seconds_read},
+                          {"width_mm", r.width_mm},
+                          {"zipper_m", r.spiral.length / 1000},
+                          {"pieces", r.layout.pieces.size()},
+                          {"sheets", r.layout.sheets},
+                          {"hausdorff_rel", r.ribbon_metrics.hausdorff / r.ribbon_metrics.bbox_diagonal},
+                          {"peak_mib", zipit::bench::peak_memory_mib()}};
+      for (const auto& [stage, s] : r.seconds) line[stage + "_s"] = s;
+      std::cout << line.dump() << std::endl;
+    } catch (const std::exception& e) {
+      std::cout << nlohmann::json{{"mesh", c.name}, {"error", e.what()}}.dump() << std::endl;
+    }
+  }
+}
