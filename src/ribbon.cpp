@@ -15,6 +15,7 @@
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include "zipit/decomposition.hpp"
+#include "zipit/detail/far_loop.hpp"
 #include "zipit/error.hpp"
 #include "zipit/parameterization.hpp"
 #include "zipit/spiral.hpp"
@@ -252,6 +253,129 @@ Ribbon triangulate_ribbon(const RibbonBoundary& b, const Mesh* surface) {
   return rb;
 }
 
+namespace {
+
+bool chords_cross(std::array<std::size_t, 2> p, std::array<std::size_t, 2> q) {
+  if (p[0] > p[1]) std::swap(p[0], p[1]);
+  if (q[0] > q[1]) std::swap(q[0], q[1]);
+  return (p[0] < q[0] && q[0] < p[1] && p[1] < q[1]) || (q[0] < p[0] && p[0] < q[1] && q[1] < p[1]);
+}
+
+// Rulings across interfaces: from the topmost curve sample of a column of cylinder A straight
+// up to A's far loop, through the interface (rotated by pi) and down to the topmost sample of
+// the neighbour B there. They split the region around the interfaces, which has no ruling
+// inside one cylinder, into strips, leaving only small fills at the junctions and crossings.
+// Rays near a junction, a crossing or where a top strand ends are skipped, and any chord that
+// would cross one already kept is dropped.
+void add_interface_rulings(const Decomposition& d, const Parameterization& param, const Spiral& s,
+                           const std::vector<std::size_t>& left_at, const std::vector<std::size_t>& right_at,
+                           RibbonBoundary& b) {
+  const std::size_t n = d.cylinders.size();
+  if (n < 2 || s.grid_step.size() != n) return;
+  // Per cylinder and column: the topmost sample.
+  std::vector<std::map<int, std::size_t>> top(n);
+  for (std::size_t i = 0; i < s.points.size(); ++i) {
+    const SpiralPoint& p = s.points[i];
+    if (p.column < 0) continue;
+    auto& slot = top[std::size_t(p.cylinder)];
+    auto it = slot.find(p.column);
+    if (it == slot.end() || s.points[it->second].uv.y() < p.uv.y()) slot[p.column] = i;
+  }
+  auto up_side = [&](std::size_t i) {
+    const SpiralLine& ln = s.lines[std::size_t(s.points[i].line)];
+    return ln.end.x() > ln.start.x() ? left_at[i] : right_at[i];
+  };
+  // A column's top sample, if its neighbours' top samples are its neighbours on the same line.
+  auto smooth_top = [&](std::size_t c, int column) -> long {
+    const int m = int(std::lround(s.period[c] / s.grid_step[c]));
+    const auto& t = top[c];
+    auto at = [&](int col) -> long {
+      auto it = t.find(((col % m) + m) % m);
+      return it == t.end() ? -1 : long(it->second);
+    };
+    const long here = at(column), before = at(column - 1), after = at(column + 1);
+    if (here < 0 || before < 0 || after < 0) return -1;
+    const int line = s.points[std::size_t(here)].line;
+    if (s.points[std::size_t(before)].line != line || s.points[std::size_t(after)].line != line) return -1;
+    if (std::abs(before - here) != 1 || std::abs(after - here) != 1) return -1;
+    return here;
+  };
+  // x of the crossings per cylinder (in its own domain), to keep rays away from them.
+  std::vector<std::vector<double>> crossings(n);
+  for (std::size_t li = 1; li < s.lines.size(); ++li) {
+    if (s.lines[li].cylinder == s.lines[li - 1].cylinder) continue;
+    crossings[std::size_t(s.lines[li - 1].cylinder)].push_back(s.lines[li - 1].end.x());
+    crossings[std::size_t(s.lines[li].cylinder)].push_back(s.lines[li].start.x());
+  }
+  auto near = [&](std::size_t c, double x, double y, double tol) {
+    const double l = s.period[c];
+    const double dx = std::remainder(x - y, l);
+    return std::abs(dx) < tol;
+  };
+  std::vector<std::array<std::size_t, 2>> added;
+  for (const Interface& arc : d.interfaces) {
+    const std::size_t A = std::size_t(arc.cylinder_a), B = std::size_t(arc.cylinder_b);
+    const Cylinder &ca = d.cylinders[A], &cb = d.cylinders[B];
+    const auto& uva = param.cylinders[A].uv;
+    const auto& uvb = param.cylinders[B].uv;
+    // B's far-loop edges by their surface vertices.
+    std::map<std::pair<std::size_t, std::size_t>, std::size_t> b_edge;
+    for (std::size_t k = 0; k + 1 < cb.cut.far_loop.size(); ++k) {
+      b_edge[{cb.cut.surface_vertex[cb.cut.far_loop[k].idx()].idx(), cb.cut.surface_vertex[cb.cut.far_loop[k + 1].idx()].idx()}] = k;
+    }
+    const double step_a = s.grid_step[A], step_b = s.grid_step[B];
+    const int m_b = int(std::lround(s.period[B] / step_b));
+    // The arc's ends (junctions) in A's domain.
+    const auto pos_a = detail::far_loop_positions(ca);
+    std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> edges_a, edges_b;
+    for (Halfedge h : arc.halfedges) {
+      const std::size_t ka = pos_a.at(h.idx());
+      const Vertex u = ca.cut.far_loop[ka], v = ca.cut.far_loop[ka + 1];
+      const auto it = b_edge.find({ca.cut.surface_vertex[v.idx()].idx(), ca.cut.surface_vertex[u.idx()].idx()});
+      if (it == b_edge.end()) return; // not a far-loop pair as expected: no interface rulings
+      edges_a.push_back({uva[u.idx()], uva[v.idx()]});
+      // In B the edge runs v -> u.
+      edges_b.push_back({uvb[cb.cut.far_loop[it->second + 1].idx()], uvb[cb.cut.far_loop[it->second].idx()]});
+    }
+    if (edges_a.empty()) continue;
+    const Eigen::Vector2d end_1 = edges_a.front().first, end_2 = edges_a.back().second;
+    for (const auto& [column, p] : top[A]) {
+      const long pa = smooth_top(A, column);
+      if (pa < 0) continue;
+      const double x = s.points[std::size_t(pa)].uv.x();
+      if (!arc.closed && (near(A, x, end_1.x(), 1.5 * step_a) || near(A, x, end_2.x(), 1.5 * step_a))) continue;
+      bool close_to_crossing = false;
+      for (double cx : crossings[A]) close_to_crossing = close_to_crossing || near(A, x, cx, 2.5 * step_a);
+      if (close_to_crossing) continue;
+      // The far-loop edge of this arc above x (edges run towards smaller x).
+      long hit = -1;
+      double t = 0;
+      for (std::size_t e = 0; e < edges_a.size() && hit < 0; ++e) {
+        const double x0 = edges_a[e].first.x(), x1 = edges_a[e].second.x();
+        const double dx = std::remainder(x - x0, s.period[A]);
+        const double len = x0 - x1;
+        if (len > 0 && -dx >= 0 && -dx <= len) hit = long(e), t = -dx / len;
+      }
+      if (hit < 0) continue;
+      const Eigen::Vector2d xb = (1 - t) * edges_b[std::size_t(hit)].first + t * edges_b[std::size_t(hit)].second;
+      bool near_b = false;
+      for (double cx : crossings[B]) near_b = near_b || near(B, xb.x(), cx, 2.5 * step_b);
+      if (near_b) continue;
+      const int column_b = int(std::lround(xb.x() / step_b)) % m_b;
+      const long pb = smooth_top(B, column_b < 0 ? column_b + m_b : column_b);
+      if (pb < 0) continue;
+      const std::array<std::size_t, 2> chord{up_side(std::size_t(pa)), up_side(std::size_t(pb))};
+      bool crosses = false;
+      for (const auto& r : b.rulings) crosses = crosses || chords_cross(r, chord);
+      for (const auto& r : added) crosses = crosses || chords_cross(r, chord);
+      if (!crosses) added.push_back(chord);
+    }
+  }
+  b.rulings.insert(b.rulings.end(), added.begin(), added.end());
+}
+
+} // namespace
+
 RibbonBoundary ribbon_boundary(const Decomposition& d, const Parameterization& param, const Spiral& s) {
   RibbonBoundary b;
   b.periods = s.period;
@@ -331,6 +455,7 @@ RibbonBoundary ribbon_boundary(const Decomposition& d, const Parameterization& p
     const std::size_t c = up_is_left(r.upper) ? right_at[r.upper] : left_at[r.upper];
     b.rulings.push_back({a, c});
   }
+  add_interface_rulings(d, param, s, left_at, right_at, b);
   return b;
 }
 
