@@ -12,7 +12,7 @@ if(ZIPIT_BUILD_TESTS)
   add_test(NAME example_parameterize_mesh COMMAND example_parameterize_mesh)
 endif()
 
-foreach(example spiral_on_tube t_shape_end_to_end own_ribbon)
+foreach(example spiral_on_tube t_shape_end_to_end own_ribbon readme_sample)
   add_executable(example_${example} ${example}.cpp)
   target_link_libraries(example_${example} PRIVATE zipit::zipit)
   if(ZIPIT_BUILD_TESTS)
@@ -20,3 +20,12 @@ foreach(example spiral_on_tube t_shape_end_to_end own_ribbon)
     add_test(NAME example_${example} COMMAND example_${example})
   endif()
 endforeach()
+
+if(ZIPIT_BUILD_TESTS)
+  # The README's library sample is examples/readme_sample.cpp: fail when the two drift apart.
+  add_test(NAME readme_sample_in_readme
+           COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md
+                   -DSAMPLE=${CMAKE_CURRENT_SOURCE_DIR}/readme_sample.cpp
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_sample.cmake)
+  set_tests_properties(example_readme_sample PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endif()

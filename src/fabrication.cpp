@@ -23,6 +23,14 @@ namespace {
 
 Eigen::Vector2d left_normal(const Eigen::Vector2d& d) { return Eigen::Vector2d(-d.y(), d.x()).normalized(); }
 
+// Text along a direction, turned so it never reads upside down.
+double reading_angle(const Eigen::Vector2d& d) {
+  double a = std::atan2(d.y(), d.x()) * 180 / M_PI;
+  if (a > 90) a -= 180;
+  if (a <= -90) a += 180;
+  return a;
+}
+
 void tick(PlanSheet& sheet, const Eigen::Vector2d& at, const Eigen::Vector2d& inward, double length) {
   sheet.marks.push_back({{at, at + length * inward}, false});
 }
@@ -105,7 +113,7 @@ CutPlan make_cut_plan(const Ribbon& ribbon, const Layout& layout, const PlanOpti
         tick(sheet, at, inward, o.tick_mm);
         const Eigen::Vector2d d = (pb - pa).normalized();
         sheet.labels.push_back({at + (o.tick_mm + 0.8 * o.text_mm) * inward, o.text_mm,
-                                std::atan2(d.y(), d.x()) * 180 / M_PI, std::to_string(k)});
+                                reading_angle(d), std::to_string(k)});
         ++plan.markers;
       }
     }
@@ -155,7 +163,7 @@ CutPlan make_cut_plan(const Ribbon& ribbon, const Layout& layout, const PlanOpti
       tick(sheet, mid, inward, o.tick_mm);
       const Eigen::Vector2d d = (pb - pa).normalized();
       sheet.labels.push_back({mid + (o.tick_mm + 0.8 * o.text_mm) * inward, o.text_mm,
-                              std::atan2(d.y(), d.x()) * 180 / M_PI, "C" + std::to_string(ci + 1)});
+                              reading_angle(d), "C" + std::to_string(ci + 1)});
     }
   }
   for (const PlanSheet& s : plan.sheets) validate(s);
