@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <system_error>
@@ -60,6 +61,92 @@ void check_off_header_fits(std::istream& in, std::uintmax_t file_size, const fs:
   }
 }
 
+// zipit's own reader for ASCII OFF ("OFF", "COFF", "NOFF", "CNOFF", "NCOFF"): strict, line by
+// line, with messages naming the line. CGAL's scanner turns a negative corner count into a huge
+// size_t (undefined behaviour, found by fuzzing) and reports every problem as one "cannot parse".
+// Returns false, leaving `in` rewound, for the variants it does not handle (binary, 4D, ...),
+// which go to CGAL.
+bool read_ascii_off(std::istream& in, const fs::path& path, PolygonSoup& soup) {
+  std::string line;
+  std::size_t line_number = 0;
+  // The next line with content, comments removed, as tokens.
+  auto next_tokens = [&](std::vector<std::string>& tokens) {
+    tokens.clear();
+    while (tokens.empty() && std::getline(in, line)) {
+      ++line_number;
+      std::istringstream words(line.substr(0, line.find('#')));
+      std::string w;
+      while (words >> w) tokens.push_back(w);
+    }
+    return !tokens.empty();
+  };
+  auto where = [&] { return "OFF file " + quoted(path) + ", line " + std::to_string(line_number) + ": "; };
+  auto whole = [&](const std::string& w, const char* what) {
+    std::size_t used = 0;
+    long long v = 0;
+    try {
+      v = std::stoll(w, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != w.size()) throw Error(where() + "'" + w + "' is not a whole number (" + what + ")");
+    return v;
+  };
+  std::vector<std::string> t;
+  if (!next_tokens(t)) return false;
+  static const char* const headers[] = {"OFF", "COFF", "NOFF", "CNOFF", "NCOFF"};
+  if (std::find(std::begin(headers), std::end(headers), t[0]) == std::end(headers) ||
+      (t.size() > 1 && t[1] == "BINARY")) {
+    in.clear();
+    in.seekg(0);
+    return false;
+  }
+  std::vector<std::string> counts(t.begin() + 1, t.end());
+  if (counts.empty() && !next_tokens(counts)) throw Error(where() + "the header has no vertex and face counts");
+  if (counts.size() < 2) throw Error(where() + "the header needs vertex and face counts");
+  const long long nv = whole(counts[0], "vertex count"), nf = whole(counts[1], "face count");
+  if (nv < 0 || nf < 0) throw Error(where() + "negative vertex or face count");
+  for (long long i = 0; i < nv; ++i) {
+    if (!next_tokens(t)) {
+      throw Error("OFF file " + quoted(path) + " is truncated: it announces " + std::to_string(nv) +
+                  " vertices but ends after " + std::to_string(i));
+    }
+    if (t.size() < 3) throw Error(where() + "vertex " + std::to_string(i) + " needs three coordinates");
+    double c[3];
+    for (int k = 0; k < 3; ++k) {
+      char* end = nullptr;
+      c[k] = std::strtod(t[std::size_t(k)].c_str(), &end);
+      if (end == t[std::size_t(k)].c_str() || *end != '\0') {
+        throw Error(where() + "'" + t[std::size_t(k)] + "' is not a number (vertex " + std::to_string(i) + ")");
+      }
+    }
+    soup.points.emplace_back(c[0], c[1], c[2]);
+  }
+  for (long long f = 0; f < nf; ++f) {
+    if (!next_tokens(t)) {
+      throw Error("OFF file " + quoted(path) + " is truncated: it announces " + std::to_string(nf) +
+                  " faces but ends after " + std::to_string(f));
+    }
+    const long long n = whole(t[0], "corner count");
+    if (n < 0 || n > 1000000 || std::size_t(n) + 1 > t.size()) {
+      throw Error(where() + "face " + std::to_string(f) + " announces " + t[0] + " corners but lists " +
+                  std::to_string(t.size() - 1) + " numbers");
+    }
+    std::vector<std::size_t> face;
+    for (long long k = 1; k <= n; ++k) {
+      const long long v = whole(t[std::size_t(k)], "vertex index");
+      if (v < 0 || v >= nv) {
+        throw Error("face " + std::to_string(f) + " refers to vertex " + t[std::size_t(k)] + ", but the mesh has only " +
+                    std::to_string(nv) + " vertices (OFF file " + quoted(path) + ", line " +
+                    std::to_string(line_number) + ")");
+      }
+      face.push_back(std::size_t(v));
+    }
+    soup.polygons.push_back(std::move(face));
+  }
+  return true;
+}
+
 } // namespace
 
 MeshFormat mesh_format_from_path(const fs::path& path) {
@@ -93,7 +180,7 @@ PolygonSoup read_polygon_soup(const fs::path& path) {
     switch (format) {
     case MeshFormat::off:
       check_off_header_fits(in, size, path);
-      ok = CGAL::IO::read_OFF(in, soup.points, soup.polygons);
+      ok = read_ascii_off(in, path, soup) || CGAL::IO::read_OFF(in, soup.points, soup.polygons);
       break;
     case MeshFormat::obj: ok = CGAL::IO::read_OBJ(in, soup.points, soup.polygons); break;
     case MeshFormat::ply: ok = CGAL::IO::read_PLY(in, soup.points, soup.polygons); break;

@@ -76,7 +76,34 @@ TEST_CASE("mesh_io: bad files are refused with a message naming the problem", "[
   SECTION("truncated OFF") {
     std::string text = tetra_off;
     text.resize(text.size() - 20);
-    REQUIRE_THROWS_AS(read_mesh(test::write_text(dir / "t.off", text)), Error);
+    REQUIRE_THROWS_WITH(read_mesh(test::write_text(dir / "t.off", text)), Contains("but lists 1 numbers"));
+    REQUIRE_THROWS_WITH(read_mesh(test::write_text(dir / "t2.off", std::string(tetra_off).substr(0, std::string(tetra_off).find("3 1 2 3")))),
+                        Contains("is truncated: it announces 4 faces but ends after 2"));
+  }
+  SECTION("NaN and infinite coordinates in an OFF file") {
+    std::string text = tetra_off;
+    text.replace(text.find("1 0 0"), 5, "nan 0 0");
+    REQUIRE_THROWS_WITH(read_mesh(test::write_text(dir / "nan.off", text)), Contains("vertex 1 has a non-finite coordinate"));
+    text = tetra_off;
+    text.replace(text.find("1 0 0"), 5, "1 inf 0");
+    REQUIRE_THROWS_WITH(read_mesh(test::write_text(dir / "inf.off", text)), Contains("non-finite coordinate"));
+  }
+  SECTION("an index out of range in an OFF file") {
+    std::string text = tetra_off;
+    text.replace(text.find("3 0 3 2"), 7, "3 0 3 9");
+    REQUIRE_THROWS_WITH(read_mesh(test::write_text(dir / "idx.off", text)),
+                        Contains("refers to vertex 9, but the mesh has only 4 vertices"));
+    text = tetra_off;
+    text.replace(text.find("3 0 3 2"), 7, "3 0 -3 2");
+    REQUIRE_THROWS_WITH(read_mesh(test::write_text(dir / "neg.off", text)), Contains("refers to vertex -3"));
+  }
+  SECTION("a negative corner count (found by fuzz_mesh: CGAL's scanner casts it to size_t)") {
+    REQUIRE_THROWS_WITH(read_mesh(test::write_text(dir / "c.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n -1 2 0\n")),
+                        Contains("face 0 announces -1 corners"));
+  }
+  SECTION("a word where a number belongs") {
+    REQUIRE_THROWS_WITH(read_mesh(test::write_text(dir / "w.off", "OFF\n3 1 0\n0 0 0\n1 x 0\n0 1 0\n3 0 1 2\n")),
+                        Contains("line 4: 'x' is not a number"));
   }
   SECTION("huge face count with no data") {
     REQUIRE_THROWS_WITH(read_mesh(test::write_text(dir / "h.off", "OFF\n3 2000000000 0\n0 0 0\n1 0 0\n0 1 0\n")),

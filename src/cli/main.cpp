@@ -13,6 +13,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "options.hpp"
 #include "report.hpp"
 #include "zipit/zipit.hpp"
 
@@ -284,41 +285,13 @@ int run_param(const std::string& mesh_path, int k, const std::string& labels_pat
   return 0;
 }
 
-// "600x400" -> {600, 400}.
-std::pair<double, double> parse_bed(const std::string& text) {
-  const auto x = text.find_first_of("xX");
-  try {
-    if (x == std::string::npos) throw std::invalid_argument("no x");
-    std::size_t used = 0;
-    const double w = std::stod(text.substr(0, x), &used);
-    if (used != x) throw std::invalid_argument("junk");
-    const std::string rest = text.substr(x + 1);
-    const double h = std::stod(rest, &used);
-    if (used != rest.size()) throw std::invalid_argument("junk");
-    if (!(w > 0) || !(h > 0) || !std::isfinite(w) || !std::isfinite(h)) throw std::invalid_argument("size");
-    return {w, h};
-  } catch (const std::invalid_argument&) {
-  } catch (const std::out_of_range&) {
-  }
-  throw zipit::Error("--bed '" + text + "' is not a bed size; write it as WIDTHxHEIGHT in mm, e.g. 600x400");
-}
-
-struct MakeArgs {
-  std::string mesh, labels, solver = "newton", out = "zipit-out", bed = "600x400", stop_after;
-  int auto_k = 0;
-  double size = 500, width = 0, seam_allowance = 0;
-  std::vector<int> order;
-  std::vector<double> windings, passing;
-  bool quiet = false;
-};
-
 std::string sheet_name(int k, const char* ext) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "sheet-%02d.%s", k + 1, ext);
   return buf;
 }
 
-int run_make(const MakeArgs& a) {
+int run_make(const zipit::cli::MakeArgs& a) {
   if ((a.auto_k > 0) == !a.labels.empty()) throw zipit::Error("make: give either --auto K or --labels FILE");
   if (a.out.empty()) throw zipit::Error("make: --out needs a folder name");
   if (!a.stop_after.empty() && a.stop_after != "spiral") {
@@ -339,7 +312,7 @@ int run_make(const MakeArgs& a) {
   o.spiral.windings = a.windings;
   o.spiral.passing = a.passing;
   o.param.solver = a.solver == "slim" ? zipit::ParamSolver::slim : zipit::ParamSolver::newton;
-  std::tie(o.unfold.bed_width, o.unfold.bed_height) = parse_bed(a.bed);
+  std::tie(o.unfold.bed_width, o.unfold.bed_height) = zipit::cli::parse_bed(a.bed);
   o.plan.seam_allowance = a.seam_allowance;
   if (!(a.size > 0) || !std::isfinite(a.size)) throw zipit::Error("--size must be a positive number of mm");
   if (!(a.width >= 0) || !std::isfinite(a.width)) throw zipit::Error("--width must be a positive number of mm");
@@ -478,66 +451,9 @@ int run_make(const MakeArgs& a) {
 
 int main(int argc, char** argv) {
   CLI::App app{"zipit: cut plans for a single ribbon that zips up into your shape"};
-  app.require_subcommand(1);
 
-  std::string mesh_path;
-  bool as_json = false;
-  auto* info = app.add_subcommand("info", "Read and validate a mesh, print its statistics");
-  info->add_option("MESH", mesh_path, "mesh file (.off, .obj, .ply, .stl)")->required();
-  info->add_flag("--json", as_json, "print the statistics as JSON");
-
-  std::string shape_name, shape_out;
-  int resolution = 16;
-  bool closed = false;
-  auto* shape = app.add_subcommand("shape", "Write one of zipit's procedural test shapes");
-  shape->add_option("NAME", shape_name, "tube, capsule, torus or t")->required();
-  shape->add_option("-o,--output", shape_out, "output mesh (.off or .obj)")->required();
-  shape->add_option("--resolution", resolution, "segments around (tube, capsule, torus) or cells across an arm (t)")
-      ->check(CLI::Range(2, 4096));
-  shape->add_flag("--closed", closed, "t shape: close the arm ends");
-
-  std::string decompose_mesh, decompose_labels_in, decompose_out;
-  int auto_k = 0;
-  auto* decompose = app.add_subcommand("decompose", "Split a mesh into cylinders; write an editable labels file and pictures");
-  decompose->add_option("MESH", decompose_mesh, "mesh file")->required();
-  decompose->add_option("--auto", auto_k, "automatic decomposition into K cylinders")->check(CLI::Range(1, 1000));
-  decompose->add_option("--labels", decompose_labels_in, "check an existing labels file instead");
-  decompose->add_option("-o,--output", decompose_out,
-                        "labels file to write; LABELS.svg and LABELS.ply beside it show the regions");
-
-  std::string param_mesh, param_labels, param_solver = "newton", param_out = "zipit-out";
-  int param_k = 0;
-  bool param_quiet = false;
-  auto* param = app.add_subcommand("param", "Parameterize the cylinders; write param.obj, param.svg and report.json");
-  param->add_option("MESH", param_mesh, "mesh file")->required();
-  auto* param_labels_opt = param->add_option("--labels", param_labels, "labels file naming the cylinders");
-  param->add_option("--auto", param_k, "automatic decomposition into K cylinders")
-      ->check(CLI::Range(1, 1000))
-      ->excludes(param_labels_opt);
-  param->add_option("--solver", param_solver, "newton (default) or slim")
-      ->check(CLI::IsMember({"newton", "slim"}));
-  param->add_option("--out", param_out, "output folder (default zipit-out)");
-  param->add_flag("--quiet", param_quiet, "no progress display and no summary");
-
-  MakeArgs make_args;
-  auto* make = app.add_subcommand("make", "The whole job: cut plans (sheet-NN.svg/.dxf), ribbon.obj, flat.obj, preview.svg, report.json");
-  make->add_option("MESH", make_args.mesh, "mesh file")->required();
-  auto* make_labels = make->add_option("--labels", make_args.labels, "labels file naming the cylinders");
-  make->add_option("--auto", make_args.auto_k, "automatic decomposition into K cylinders")
-      ->check(CLI::Range(1, 1000))
-      ->excludes(make_labels);
-  make->add_option("--size", make_args.size, "largest side of the model's bounding box, mm (default 500)");
-  make->add_option("--width", make_args.width, "ribbon width, mm (default: about 10 m of zipper at 500 mm)");
-  make->add_option("--order", make_args.order, "traversal of the cylinders, e.g. 2,0,1")->delimiter(',');
-  make->add_option("--windings", make_args.windings, "windings per cylinder, e.g. 3,4.5,3")->delimiter(',');
-  make->add_option("--passing", make_args.passing, "where the curve crosses each interface, fractions in [0,1]")
-      ->delimiter(',');
-  make->add_option("--bed", make_args.bed, "laser bed WIDTHxHEIGHT in mm (default 600x400)");
-  make->add_option("--seam-allowance", make_args.seam_allowance, "mm added around every outline (default 0)");
-  make->add_option("--solver", make_args.solver, "newton (default) or slim")->check(CLI::IsMember({"newton", "slim"}));
-  make->add_option("--stop-after", make_args.stop_after, "spiral: write only the curve (spiral.obj, spiral.svg)");
-  make->add_option("--out", make_args.out, "output folder (default zipit-out)");
-  make->add_flag("--quiet", make_args.quiet, "no progress display and no summary");
+  zipit::cli::Options o;
+  zipit::cli::add_options(app, o);
 
   try {
     app.parse(argc, argv);
@@ -548,11 +464,11 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*info) return run_info(mesh_path, as_json);
-    if (*shape) return run_shape(shape_name, resolution, closed, shape_out);
-    if (*decompose) return run_decompose(decompose_mesh, auto_k, decompose_labels_in, decompose_out);
-    if (*make) return run_make(make_args);
-    if (*param) return run_param(param_mesh, param_k, param_labels, param_solver, param_out, param_quiet);
+    if (*o.info_cmd) return run_info(o.mesh_path, o.as_json);
+    if (*o.shape_cmd) return run_shape(o.shape_name, o.resolution, o.closed, o.shape_out);
+    if (*o.decompose_cmd) return run_decompose(o.decompose_mesh, o.auto_k, o.decompose_labels_in, o.decompose_out);
+    if (*o.make_cmd) return run_make(o.make_args);
+    if (*o.param_cmd) return run_param(o.param_mesh, o.param_k, o.param_labels, o.param_solver, o.param_out, o.param_quiet);
   } catch (const zipit::Error& e) {
     std::cerr << "zipit: " << e.what() << "\n";
     return 2;

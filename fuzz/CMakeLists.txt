@@ -1,0 +1,33 @@
+# libFuzzer harnesses, a project of their own so they build with clang without the rest:
+#   cmake -S fuzz -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ && cmake --build build-fuzz
+# scripts/fuzz.sh does that and runs each for a bounded time.
+cmake_minimum_required(VERSION 3.16)
+project(zipit_fuzz LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "the fuzzers need clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+endif()
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
+find_package(CLI11 CONFIG QUIET)
+
+set(root ${CMAKE_CURRENT_SOURCE_DIR}/..)
+function(zipit_fuzzer name)
+  add_executable(${name} ${name}.cpp ${ARGN})
+  target_include_directories(${name} PRIVATE ${root}/include)
+  target_link_libraries(${name} PRIVATE CGAL::CGAL Eigen3::Eigen)
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+endfunction()
+
+zipit_fuzzer(fuzz_labels ${root}/src/labels.cpp ${root}/src/error.cpp ${root}/src/atomic_file.cpp)
+zipit_fuzzer(fuzz_mesh ${root}/src/mesh_io.cpp ${root}/src/mesh_build.cpp ${root}/src/error.cpp
+             ${root}/src/atomic_file.cpp)
+zipit_fuzzer(fuzz_cli_options ${root}/src/error.cpp)
+if(TARGET CLI11::CLI11)
+  target_link_libraries(fuzz_cli_options PRIVATE CLI11::CLI11)
+endif()

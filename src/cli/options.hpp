@@ -1,0 +1,113 @@
+#pragma once
+// zipit's command line: every subcommand's options, and the parsers zipit adds to CLI11's, in one
+// place so the program and the option-parsing fuzzer use the same definitions.
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "zipit/error.hpp"
+
+namespace zipit::cli {
+
+// "600x400" -> {600, 400}.
+inline std::pair<double, double> parse_bed(const std::string& text) {
+  const auto x = text.find_first_of("xX");
+  try {
+    if (x == std::string::npos) throw std::invalid_argument("no x");
+    std::size_t used = 0;
+    const double w = std::stod(text.substr(0, x), &used);
+    if (used != x) throw std::invalid_argument("junk");
+    const std::string rest = text.substr(x + 1);
+    const double h = std::stod(rest, &used);
+    if (used != rest.size()) throw std::invalid_argument("junk");
+    if (!(w > 0) || !(h > 0) || !std::isfinite(w) || !std::isfinite(h)) throw std::invalid_argument("size");
+    return {w, h};
+  } catch (const std::invalid_argument&) {
+  } catch (const std::out_of_range&) {
+  }
+  throw zipit::Error("--bed '" + text + "' is not a bed size; write it as WIDTHxHEIGHT in mm, e.g. 600x400");
+}
+
+/// `zipit make`.
+struct MakeArgs {
+  std::string mesh, labels, solver = "newton", out = "zipit-out", bed = "600x400", stop_after;
+  int auto_k = 0;
+  double size = 500, width = 0, seam_allowance = 0;
+  std::vector<int> order;
+  std::vector<double> windings, passing;
+  bool quiet = false;
+};
+
+struct Options {
+  CLI::App *info_cmd = nullptr, *shape_cmd = nullptr, *decompose_cmd = nullptr, *param_cmd = nullptr,
+           *make_cmd = nullptr;
+  std::string mesh_path;
+  bool as_json = false;
+  std::string shape_name, shape_out;
+  int resolution = 16;
+  bool closed = false;
+  std::string decompose_mesh, decompose_labels_in, decompose_out;
+  int auto_k = 0;
+  std::string param_mesh, param_labels, param_solver = "newton", param_out = "zipit-out";
+  int param_k = 0;
+  bool param_quiet = false;
+  MakeArgs make_args;
+};
+
+/// Declares every subcommand and option on `app`, bound to `o`.
+inline void add_options(CLI::App& app, Options& o) {
+  app.require_subcommand(1);
+  o.info_cmd = app.add_subcommand("info", "Read and validate a mesh, print its statistics");
+  o.info_cmd->add_option("MESH", o.mesh_path, "mesh file (.off, .obj, .ply, .stl)")->required();
+  o.info_cmd->add_flag("--json", o.as_json, "print the statistics as JSON");
+
+  o.shape_cmd = app.add_subcommand("shape", "Write one of zipit's procedural test shapes");
+  o.shape_cmd->add_option("NAME", o.shape_name, "tube, capsule, torus or t")->required();
+  o.shape_cmd->add_option("-o,--output", o.shape_out, "output mesh (.off or .obj)")->required();
+  o.shape_cmd->add_option("--resolution", o.resolution, "segments around (tube, capsule, torus) or cells across an arm (t)")
+      ->check(CLI::Range(2, 4096));
+  o.shape_cmd->add_flag("--closed", o.closed, "t shape: close the arm ends");
+
+  o.decompose_cmd = app.add_subcommand("decompose", "Split a mesh into cylinders; write an editable labels file and pictures");
+  o.decompose_cmd->add_option("MESH", o.decompose_mesh, "mesh file")->required();
+  o.decompose_cmd->add_option("--auto", o.auto_k, "automatic decomposition into K cylinders")->check(CLI::Range(1, 1000));
+  o.decompose_cmd->add_option("--labels", o.decompose_labels_in, "check an existing labels file instead");
+  o.decompose_cmd->add_option("-o,--output", o.decompose_out,
+                        "labels file to write; LABELS.svg and LABELS.ply beside it show the regions");
+
+  o.param_cmd = app.add_subcommand("param", "Parameterize the cylinders; write param.obj, param.svg and report.json");
+  o.param_cmd->add_option("MESH", o.param_mesh, "mesh file")->required();
+  auto* param_labels_opt = o.param_cmd->add_option("--labels", o.param_labels, "labels file naming the cylinders");
+  o.param_cmd->add_option("--auto", o.param_k, "automatic decomposition into K cylinders")
+      ->check(CLI::Range(1, 1000))
+      ->excludes(param_labels_opt);
+  o.param_cmd->add_option("--solver", o.param_solver, "newton (default) or slim")
+      ->check(CLI::IsMember({"newton", "slim"}));
+  o.param_cmd->add_option("--out", o.param_out, "output folder (default zipit-out)");
+  o.param_cmd->add_flag("--quiet", o.param_quiet, "no progress display and no summary");
+
+  o.make_cmd = app.add_subcommand("make", "The whole job: cut plans (sheet-NN.svg/.dxf), ribbon.obj, flat.obj, preview.svg, report.json");
+  o.make_cmd->add_option("MESH", o.make_args.mesh, "mesh file")->required();
+  auto* make_labels = o.make_cmd->add_option("--labels", o.make_args.labels, "labels file naming the cylinders");
+  o.make_cmd->add_option("--auto", o.make_args.auto_k, "automatic decomposition into K cylinders")
+      ->check(CLI::Range(1, 1000))
+      ->excludes(make_labels);
+  o.make_cmd->add_option("--size", o.make_args.size, "largest side of the model's bounding box, mm (default 500)");
+  o.make_cmd->add_option("--width", o.make_args.width, "ribbon width, mm (default: about 10 m of zipper at 500 mm)");
+  o.make_cmd->add_option("--order", o.make_args.order, "traversal of the cylinders, e.g. 2,0,1")->delimiter(',');
+  o.make_cmd->add_option("--windings", o.make_args.windings, "windings per cylinder, e.g. 3,4.5,3")->delimiter(',');
+  o.make_cmd->add_option("--passing", o.make_args.passing, "where the curve crosses each interface, fractions in [0,1]")
+      ->delimiter(',');
+  o.make_cmd->add_option("--bed", o.make_args.bed, "laser bed WIDTHxHEIGHT in mm (default 600x400)");
+  o.make_cmd->add_option("--seam-allowance", o.make_args.seam_allowance, "mm added around every outline (default 0)");
+  o.make_cmd->add_option("--solver", o.make_args.solver, "newton (default) or slim")->check(CLI::IsMember({"newton", "slim"}));
+  o.make_cmd->add_option("--stop-after", o.make_args.stop_after, "spiral: write only the curve (spiral.obj, spiral.svg)");
+  o.make_cmd->add_option("--out", o.make_args.out, "output folder (default zipit-out)");
+  o.make_cmd->add_flag("--quiet", o.make_args.quiet, "no progress display and no summary");
+}
+
+} // namespace zipit::cli
