@@ -10,7 +10,10 @@ build="${ZIPIT_ASAN_BUILD_DIR:-$root/build-asan}"
 "$root/scripts/fetch-test-data.sh" --optional >/dev/null
 
 start=$(date +%s)
-cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DZIPIT_SANITIZE=ON \
+# -O1 -g1: sanitizer builds of CGAL-heavy code are the longest part of CI; line tables are
+# enough for readable reports.
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
+      -DZIPIT_SANITIZE=ON \
       -DZIPIT_BUILD_BENCHMARKS=OFF -DZIPIT_BUILD_EXAMPLES=OFF >/dev/null
 cmake --build "$build" --target zipit_tests zipit_cli -j "$(nproc)"
 built=$(date +%s)

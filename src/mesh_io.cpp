@@ -64,9 +64,8 @@ void check_off_header_fits(std::istream& in, std::uintmax_t file_size, const fs:
 // zipit's own reader for ASCII OFF ("OFF", "COFF", "NOFF", "CNOFF", "NCOFF"): strict, line by
 // line, with messages naming the line. CGAL's scanner turns a negative corner count into a huge
 // size_t (undefined behaviour, found by fuzzing) and reports every problem as one "cannot parse".
-// Returns false, leaving `in` rewound, for the variants it does not handle (binary, 4D, ...),
-// which go to CGAL.
-bool read_ascii_off(std::istream& in, const fs::path& path, PolygonSoup& soup) {
+// CGAL's OFF scanner is not used at all: binary and 4D OFF are refused with a message.
+void read_ascii_off(std::istream& in, const fs::path& path, PolygonSoup& soup) {
   std::string line;
   std::size_t line_number = 0;
   // The next line with content, comments removed, as tokens.
@@ -93,13 +92,16 @@ bool read_ascii_off(std::istream& in, const fs::path& path, PolygonSoup& soup) {
     return v;
   };
   std::vector<std::string> t;
-  if (!next_tokens(t)) return false;
+  if (!next_tokens(t)) throw Error("OFF file " + quoted(path) + " holds only comments or blank lines");
   static const char* const headers[] = {"OFF", "COFF", "NOFF", "CNOFF", "NCOFF"};
-  if (std::find(std::begin(headers), std::end(headers), t[0]) == std::end(headers) ||
-      (t.size() > 1 && t[1] == "BINARY")) {
-    in.clear();
-    in.seekg(0);
-    return false;
+  if (t.size() > 1 && t[1] == "BINARY") {
+    throw Error("OFF file " + quoted(path) + " is binary OFF, which zipit does not read; save it as ASCII OFF, OBJ, PLY or STL");
+  }
+  if (std::find(std::begin(headers), std::end(headers), t[0]) == std::end(headers)) {
+    std::string shown;
+    for (char ch : t[0].substr(0, 16)) shown += std::isprint(static_cast<unsigned char>(ch)) ? ch : '?';
+    throw Error("OFF file " + quoted(path) + " starts with '" + shown +
+                "', not with an OFF header (OFF, COFF, NOFF, CNOFF); is it an OFF file?");
   }
   std::vector<std::string> counts(t.begin() + 1, t.end());
   if (counts.empty() && !next_tokens(counts)) throw Error(where() + "the header has no vertex and face counts");
@@ -144,7 +146,6 @@ bool read_ascii_off(std::istream& in, const fs::path& path, PolygonSoup& soup) {
     }
     soup.polygons.push_back(std::move(face));
   }
-  return true;
 }
 
 } // namespace
@@ -180,7 +181,8 @@ PolygonSoup read_polygon_soup(const fs::path& path) {
     switch (format) {
     case MeshFormat::off:
       check_off_header_fits(in, size, path);
-      ok = read_ascii_off(in, path, soup) || CGAL::IO::read_OFF(in, soup.points, soup.polygons);
+      read_ascii_off(in, path, soup);
+      ok = true;
       break;
     case MeshFormat::obj: ok = CGAL::IO::read_OBJ(in, soup.points, soup.polygons); break;
     case MeshFormat::ply: ok = CGAL::IO::read_PLY(in, soup.points, soup.polygons); break;

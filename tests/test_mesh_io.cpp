@@ -110,7 +110,12 @@ TEST_CASE("mesh_io: bad files are refused with a message naming the problem", "[
                         Contains("announces 3 vertices and 2000000000 faces"));
   }
   SECTION("garbage") {
-    REQUIRE_THROWS_WITH(read_mesh(test::write_text(dir / "g.off", "hello world\n")), Contains("cannot parse OFF"));
+    REQUIRE_THROWS_WITH(read_mesh(test::write_text(dir / "g.off", "hello world\n")), Contains("starts with 'hello', not with an OFF header"));
+    // Found by fuzz_mesh: "OFF" glued to a stray byte went to CGAL's scanner, which cast a
+    // negative corner count to size_t. zipit no longer hands OFF to CGAL at all.
+    REQUIRE_THROWS_WITH(read_mesh(test::write_text(dir / "f.off", "OFF\x8b 3 8 0\n0 0 0\n2 0 0\n-1 0 0\n")),
+                        Contains("starts with 'OFF?'"));
+    REQUIRE_THROWS_WITH(read_mesh(test::write_text(dir / "b.off", "OFF BINARY\n")), Contains("binary OFF"));
   }
   SECTION("the file name is part of validation errors") {
     std::string text = tetra_off;
