@@ -1,5 +1,7 @@
 #include "zipit/parameterization.hpp"
 
+#include <mutex>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -232,14 +234,33 @@ public:
     return "eigen-simplicial-ldlt";
 #endif
   }
-  void analyze(const Eigen::SparseMatrix<double>& H) { solver_.analyzePattern(H); }
+  void analyze(const Eigen::SparseMatrix<double>& H) {
+    const auto lock = guard();
+    solver_.analyzePattern(H);
+  }
   bool factorize(const Eigen::SparseMatrix<double>& H) {
+    const auto lock = guard();
     solver_.factorize(H);
     return solver_.info() == Eigen::Success;
   }
-  Eigen::VectorXd solve(const Eigen::VectorXd& b) { return solver_.solve(b); }
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) {
+    const auto lock = guard();
+    return solver_.solve(b);
+  }
 
 private:
+  // Debian's serial OpenBLAS under CHOLMOD is not safe to enter from two threads at once (two
+  // pipelines on two threads gave different results, and CHOLMOD "not positive definite"), so
+  // CHOLMOD calls are serialized process-wide; everything else runs concurrently.
+  static std::unique_lock<std::mutex> guard() {
+#ifdef ZIPIT_HAVE_CHOLMOD
+    static std::mutex cholmod;
+    return std::unique_lock<std::mutex>(cholmod);
+#else
+    return {};
+#endif
+  }
+
 #ifdef ZIPIT_HAVE_CHOLMOD
   Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver_;
 #else

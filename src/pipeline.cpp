@@ -67,6 +67,12 @@ PipelineResult run_pipeline(const Mesh& input, const PipelineOptions& o) {
     r.decomposition = auto_decompose(r.mesh, o.auto_k).decomposition;
   }
   r.seconds["decomposition"] = lap(t);
+  {
+    // Order, windings and passing points can be checked before the long parameterization.
+    SpiralOptions early = o.spiral;
+    early.width = o.width_mm > 0 ? o.width_mm : 1;
+    early.validate(r.decomposition);
+  }
 
   t = start("param");
   r.param = parameterize(r.mesh, r.decomposition, o.param);
@@ -89,7 +95,10 @@ PipelineResult run_pipeline(const Mesh& input, const PipelineOptions& o) {
   r.seconds["ribbon"] = lap(t);
 
   t = start("unfold");
-  r.layout = unfold(r.ribbon, o.unfold);
+  UnfoldOptions uo = o.unfold;
+  // Room for the seam allowance of both neighbours (sharp corners are mitred further out).
+  uo.margin += 2 * o.plan.seam_allowance;
+  r.layout = unfold(r.ribbon, uo);
   r.seconds["unfold"] = lap(t);
 
   t = start("plan");

@@ -71,9 +71,9 @@ std::vector<std::array<int, 3>> cdt_polygon(const std::vector<Eigen::Vector2d>& 
   return out;
 }
 
-// A polygon's triangulation without new vertices: CGAL's 3D hole filling (minimal area over the
-// 3D Delaunay edges; no projection to a plane, which would fold a ring-shaped region into a
-// disk), or, should that fail, greedy ear cutting by the shortest new edge.
+// A polygon's triangulation without new vertices: CGAL's 3D hole filling (minimal area; no
+// projection to a plane, which would fold a ring-shaped region into a disk), or, for large
+// polygons or should that fail, greedy ear cutting by the shortest new edge.
 std::vector<std::array<int, 3>> fill_polygon(const std::vector<Eigen::Vector3d>& poly) {
   const int k = int(poly.size());
   std::vector<std::array<int, 3>> out;
@@ -81,9 +81,14 @@ std::vector<std::array<int, 3>> fill_polygon(const std::vector<Eigen::Vector3d>&
   std::vector<Point_3> pts;
   for (const auto& p : poly) pts.push_back(point(p));
   std::vector<CGAL::Triple<int, int, int>> patch;
-  CGAL::Polygon_mesh_processing::triangulate_hole_polyline(
-      pts, std::back_inserter(patch),
-      CGAL::parameters::use_2d_constrained_delaunay_triangulation(false));
+  // The exhaustive search (cubic in k) is deterministic; CGAL 5.5's Delaunay-restricted one
+  // returned different triangulations for one polygon in one process, so it is not used, and
+  // large polygons go straight to the ear cutting below.
+  if (k <= 300) {
+    CGAL::Polygon_mesh_processing::triangulate_hole_polyline(
+        pts, std::back_inserter(patch),
+        CGAL::parameters::use_2d_constrained_delaunay_triangulation(false).use_delaunay_triangulation(false));
+  }
   if (int(patch.size()) == k - 2) {
     for (const auto& t : patch) out.push_back({t.first, t.second, t.third});
     return out;

@@ -16,6 +16,15 @@
 namespace zipit {
 
 namespace {
+// Shortest form: "-2", "0.5", not "-2.000000".
+std::string detail_number(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+} // namespace
+
+namespace {
 
 std::string graph_text(const Decomposition& d) {
   std::ostringstream s;
@@ -102,11 +111,11 @@ void SpiralOptions::validate(const Decomposition& d) const {
   for (std::size_t i = 0; i < windings.size(); ++i) {
     if (!std::isfinite(windings[i]) || windings[i] < 0 || (windings[i] == 0 && !(width > 0))) {
       throw Error("windings for cylinder " + std::to_string(i) + " must be positive (got " +
-                  std::to_string(windings[i]) + ")");
+                  detail_number(windings[i]) + ")");
     }
   }
   bool all_windings = !windings.empty() && std::all_of(windings.begin(), windings.end(), [](double w) { return w > 0; });
-  if (!all_windings && !(width > 0)) throw Error("the ribbon width must be positive (got " + std::to_string(width) + ")");
+  if (!all_windings && !(width > 0)) throw Error("the ribbon width must be positive (got " + detail_number(width) + ")");
   if (!order.empty()) {
     if (order.size() != n) {
       throw Error("--order names " + std::to_string(order.size()) + " cylinders, but there are " + std::to_string(n));

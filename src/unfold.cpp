@@ -83,8 +83,12 @@ void UnfoldOptions::validate() const {
   if (!(bed_width > 0) || !(bed_height > 0) || !std::isfinite(bed_width) || !std::isfinite(bed_height)) {
     throw Error("the bed size must be two positive numbers of mm, as --bed WxH");
   }
-  if (!(margin >= 0) || 2 * margin >= std::min(bed_width, bed_height)) {
-    throw Error("the sheet margin must be >= 0 and leave room on the bed");
+  if (!(margin >= 0)) throw Error("the sheet margin must be >= 0");
+  if (2 * margin >= std::min(bed_width, bed_height)) {
+    std::ostringstream s;
+    s << "the bed " << bed_width << "x" << bed_height << " mm leaves no room inside the " << margin
+      << " mm kept free at its edges; give a larger --bed";
+    throw Error(s.str());
   }
   if (ruling_search < 0) throw Error("ruling_search must be >= 0");
   if (!(piece_height > 0 && piece_height <= 1)) throw Error("piece_height must be in (0, 1]");

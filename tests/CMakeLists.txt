@@ -21,6 +21,8 @@ add_executable(zipit_tests
   test_preview.cpp
   test_spiral.cpp
   test_ribbon.cpp
+  test_cli_make.cpp
+  test_threads.cpp
 )
 target_link_libraries(zipit_tests PRIVATE zipit::zipit Catch2::Catch2)
 zipit_target_warnings(zipit_tests)

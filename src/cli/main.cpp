@@ -285,9 +285,11 @@ int run_param(const std::string& mesh_path, int k, const std::string& labels_pat
   return 0;
 }
 
-std::string sheet_name(int k, const char* ext) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "sheet-%02d.%s", k + 1, ext);
+// sheet-01 ... sheet-NN, zero-padded to the widest number so the names sort in order.
+std::string sheet_name(int k, int sheets, const char* ext) {
+  const int digits = std::max(2, int(std::to_string(sheets).size()));
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "sheet-%0*d.%s", digits, k + 1, ext);
   return buf;
 }
 
@@ -342,6 +344,9 @@ int run_make(const zipit::cli::MakeArgs& a) {
     if (show_progress) std::fputc('\n', stderr);
   };
 
+  // The output folder is opened (and its staging folder made) before the work, so a folder
+  // that cannot be written fails in a second, not after the whole pipeline.
+  StagedOutputDir out(a.out);
   zipit::PipelineResult run;
   json report;
   try {
@@ -383,7 +388,6 @@ int run_make(const zipit::cli::MakeArgs& a) {
   report["spiral"] = zipit::cli::spiral_report(run.spiral);
   report["spiral"]["width_mm"] = run.width_mm;
 
-  StagedOutputDir out(a.out);
   zipit::ParamSvgOptions svg;
   svg.curves = zipit::spiral_polylines(run.spiral, run.decomposition.cylinders.size());
   svg.title = "spiral: " + std::to_string(run.decomposition.cylinders.size()) + " cylinders, width " +
@@ -396,9 +400,9 @@ int run_make(const zipit::cli::MakeArgs& a) {
     report["unfold"] = zipit::cli::unfold_report(run);
     report["zipper"] = zipit::cli::zipper_report(run);
     for (int k = 0; k < int(run.plan.sheets.size()); ++k) {
-      zipit::write_sheet_svg(out.file(sheet_name(k, "svg")), run.plan.sheets[std::size_t(k)]);
-      zipit::write_sheet_dxf(out.file(sheet_name(k, "dxf")), run.plan.sheets[std::size_t(k)]);
-      written.push_back(sheet_name(k, "svg/.dxf"));
+      zipit::write_sheet_svg(out.file(sheet_name(k, int(run.plan.sheets.size()), "svg")), run.plan.sheets[std::size_t(k)]);
+      zipit::write_sheet_dxf(out.file(sheet_name(k, int(run.plan.sheets.size()), "dxf")), run.plan.sheets[std::size_t(k)]);
+      written.push_back(sheet_name(k, int(run.plan.sheets.size()), "svg/.dxf"));
     }
     zipit::write_ribbon_obj(out.file("ribbon.obj"), run.ribbon);
     zipit::write_flat_obj(out.file("flat.obj"), run.layout);
