@@ -81,10 +81,10 @@ std::vector<std::array<int, 3>> fill_polygon(const std::vector<Eigen::Vector3d>&
   std::vector<Point_3> pts;
   for (const auto& p : poly) pts.push_back(point(p));
   std::vector<CGAL::Triple<int, int, int>> patch;
-  // The exhaustive search (cubic in k) is deterministic; CGAL 5.5's Delaunay-restricted one
+  // The exhaustive search (cubic in k, seconds at a few hundred vertices) is deterministic; CGAL 5.5's Delaunay-restricted one
   // returned different triangulations for one polygon in one process, so it is not used, and
   // large polygons go straight to the ear cutting below.
-  if (k <= 300) {
+  if (k <= 60) {
     CGAL::Polygon_mesh_processing::triangulate_hole_polyline(
         pts, std::back_inserter(patch),
         CGAL::parameters::use_2d_constrained_delaunay_triangulation(false).use_delaunay_triangulation(false));
