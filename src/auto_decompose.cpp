@@ -233,9 +233,94 @@ int join_pinches(const Mesh& mesh, std::vector<int>& labels) {
   return changed;
 }
 
-// Repair 3: a band-shaped cell (two transition loops) is cut open by a strip of its faces, the
-// shortest face path between the two loops away from its hole, handed to the neighbour across
-// the first loop.
+// Which labels are cylinders as the decomposition will judge them: one connected annulus with
+// one open and one transition loop, touching itself at no vertex. Indexed by label.
+std::vector<char> cylinder_labels(const Mesh& mesh, const std::vector<int>& labels) {
+  const int count = *std::max_element(labels.begin(), labels.end()) + 1;
+  if (count <= 0) return {};
+  std::vector<int> open(count, 0), transition(count, 0);
+  std::vector<char> ok(count, 1);
+  for (const auto& l : detail::region_boundary_loops(mesh, labels)) {
+    if (l.has_open && l.has_transition) ok[l.region] = 0;
+    ++(l.has_open ? open : transition)[l.region];
+  }
+  for (const auto& pinch : detail::region_pinches(mesh, labels)) ok[pinch.second] = 0;
+  // Euler characteristic (0 for an annulus) and connected parts per label.
+  std::vector<long> euler(count, 0);
+  std::vector<int> parts(count, 0);
+  for (Vertex v : mesh.vertices()) {
+    std::set<int> around;
+    for (Face f : CGAL::faces_around_target(mesh.halfedge(v), mesh)) {
+      if (label_of(labels, f) != removed) around.insert(label_of(labels, f));
+    }
+    for (int l : around) ++euler[l];
+  }
+  for (Edge e : mesh.edges()) {
+    const int a = label_of(labels, mesh.face(mesh.halfedge(e))), b = label_of(labels, mesh.face(mesh.opposite(mesh.halfedge(e))));
+    if (a != removed) --euler[a];
+    if (b != removed && b != a) --euler[b];
+  }
+  std::vector<char> seen(mesh.number_of_faces(), 0);
+  for (Face start : mesh.faces()) {
+    const int r = labels[start.idx()];
+    if (r == removed || seen[start.idx()]) continue;
+    ++euler[r];
+    ++parts[r];
+    seen[start.idx()] = 1;
+    std::vector<Face> stack{start};
+    while (!stack.empty()) {
+      const Face f = stack.back();
+      stack.pop_back();
+      for (Halfedge h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
+        const Face n = mesh.face(mesh.opposite(h));
+        if (label_of(labels, n) == r && !seen[n.idx()]) {
+          seen[n.idx()] = 1;
+          ++euler[r];
+          stack.push_back(n);
+        }
+      }
+    }
+  }
+  for (int r = 0; r < count; ++r) {
+    ok[r] = ok[r] && open[r] == 1 && transition[r] == 1 && parts[r] == 1 && euler[r] == 0;
+  }
+  return ok;
+}
+
+// Edge-path distances inside region r from a set of its vertices (absent: not reached).
+std::map<std::size_t, double> distances_in_region(const Mesh& mesh, const std::vector<int>& labels, int r,
+                                                  const std::set<std::size_t>& sources) {
+  using Item = std::pair<double, std::size_t>;
+  std::map<std::size_t, double> dist;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  for (std::size_t v : sources) queue.push({dist[v] = 0.0, v});
+  while (!queue.empty()) {
+    const auto [d, u] = queue.top();
+    queue.pop();
+    if (d > dist[u]) continue;
+    for (Halfedge h : CGAL::halfedges_around_source(Vertex(static_cast<Mesh::size_type>(u)), mesh)) {
+      if (label_of(labels, mesh.face(h)) != r && label_of(labels, mesh.face(mesh.opposite(h))) != r) continue;
+      const std::size_t w = mesh.target(h).idx();
+      const double nd = d + std::sqrt(CGAL::squared_distance(mesh.point(mesh.source(h)), mesh.point(mesh.target(h))));
+      auto it = dist.find(w);
+      if (it == dist.end() || nd < it->second) queue.push({dist[w] = nd, w});
+    }
+  }
+  return dist;
+}
+
+// Repair 3: a band-shaped cell (two or more transition loops besides its hole) keeps only the
+// faces nearer to its hole than to its transition loops; every other face goes to the neighbour
+// across the nearest stretch of those loops (a geodesic Voronoi split of the cell between its
+// hole and its neighbours, distances summed over a face's corners as for the cells). The
+// neighbours grow into the band from their own side. (Handing a neighbour a strip across the
+// band instead gives it a lobe whose whole outline lies on its transition loop, which the
+// parameterization lays out on one straight line: the uniform Tutte start squeezes such a lobe
+// exponentially in its length over its width, a one-face-wide strip down to degenerate
+// triangles.) The hole's share is varied until the cell and every neighbour that was a cylinder
+// come out as cylinders; failing that, the first split that leaves the cell a cylinder is taken
+// (a neighbour turned into a band is split in the next round); failing that too, the band is
+// cut by the shortest face strip between two of its loops.
 int cut_bands(const Mesh& mesh, std::vector<int>& labels) {
   std::map<int, std::vector<const detail::RegionBoundaryLoop*>> transition, open;
   const auto loops = detail::region_boundary_loops(mesh, labels);
@@ -250,6 +335,78 @@ int cut_bands(const Mesh& mesh, std::vector<int>& labels) {
     for (const auto* l : open[r]) {
       for (Halfedge h : l->halfedges) near_open.insert(mesh.source(h).idx());
     }
+    std::vector<Face> faces;
+    for (Face f : mesh.faces()) {
+      if (labels[f.idx()] == r) faces.push_back(f);
+    }
+
+    if (!near_open.empty()) {
+      // One distance field from the hole and one from each neighbour's stretch of the loops.
+      std::map<int, std::set<std::size_t>> sources;
+      for (const auto* l : list) {
+        for (Halfedge h : l->halfedges) {
+          const int across = label_of(labels, mesh.face(mesh.opposite(h)));
+          sources[across].insert(mesh.source(h).idx());
+          sources[across].insert(mesh.target(h).idx());
+        }
+      }
+      sources[removed] = near_open;
+      std::map<int, std::map<std::size_t, double>> dist;
+      for (const auto& [owner, set] : sources) dist[owner] = distances_in_region(mesh, labels, r, set);
+      // The split, with the hole's distances counting `hole_weight` times.
+      auto split = [&](double hole_weight, std::set<int>& owners) {
+        std::vector<int> trial = labels;
+        for (Face f : faces) {
+          double best = HUGE_VAL;
+          int to = r;
+          for (auto& [owner, d] : dist) {
+            double sum = 0;
+            for (Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) {
+              auto it = d.find(v.idx());
+              sum += it == d.end() ? HUGE_VAL : it->second;
+            }
+            if (owner == removed) sum *= hole_weight;
+            if (sum < best) {
+              best = sum;
+              to = owner == removed ? r : owner;
+            }
+          }
+          trial[f.idx()] = to;
+          if (to != r) owners.insert(to);
+        }
+        // Stray bits (faces of one owner among another's) go where the other repairs send them.
+        merge_fragments(mesh, trial);
+        join_pinches(mesh, trial);
+        return trial;
+      };
+      // Prefer a split after which every neighbour that was a cylinder still is one, trying a
+      // smaller and a larger share for the hole: a neighbour whose share the hole cell surrounds
+      // would keep a loop of the cell's (or gain one). Else take the first split after which
+      // the cell itself is a cylinder; a neighbour that became a band is split in the next round.
+      const std::vector<char> before = cylinder_labels(mesh, labels);
+      std::vector<int> accepted, relaxed;
+      for (double hole_weight : {1.0, 1.5, 2.5, 4.0, 0.7, 0.5}) {
+        std::set<int> owners;
+        std::vector<int> trial = split(hole_weight, owners);
+        const std::vector<char> after = cylinder_labels(mesh, trial);
+        if (owners.empty() || r >= int(after.size()) || !after[r]) continue;
+        bool good = true;
+        for (int n : owners) good = good && (after[n] || !before[n]);
+        if (good) {
+          accepted = std::move(trial);
+          break;
+        }
+        if (relaxed.empty()) relaxed = std::move(trial);
+      }
+      if (accepted.empty()) accepted = std::move(relaxed);
+      if (!accepted.empty()) {
+        for (Face f : mesh.faces()) changed += accepted[f.idx()] != labels[f.idx()];
+        labels = std::move(accepted);
+        return changed; // the neighbours' loops changed: other bands wait for the next round
+      }
+    }
+
+    // Fallback: the shortest face strip between the first two loops, away from the hole.
     auto allowed = [&](Face f) {
       if (labels[f.idx()] != r) return false;
       for (Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) if (near_open.count(v.idx())) return false;
@@ -295,6 +452,68 @@ int cut_bands(const Mesh& mesh, std::vector<int>& labels) {
     }
     for (Face f : strip) labels[f.idx()] = to;
     changed += int(strip.size());
+  }
+  return changed;
+}
+
+// Repair 4: ears. A face with exactly one edge inside its region, the other two on the region's
+// border with other cylinders, goes to a neighbour across one of those two edges. This peels,
+// tip first, the teeth and one-face-wide tongues the Voronoi cells and the other repairs leave:
+// the parameterization maps a transition loop to a straight line, and a tongue whose every
+// corner lies on that loop is squeezed flat there (exponentially in its length, down to
+// degenerate triangles). A move keeps every region's topology: the face leaves its region at an
+// end of each of its fans, and the new owner gains it along one or two edges; when along one
+// edge only, the new owner must not already have faces at the third corner (that would pinch).
+// A move to a common neighbour shortens the borders by one edge; a move where the two edges face
+// different neighbours keeps their length and, to end, goes only to a lower label.
+int peel_ears(const Mesh& mesh, std::vector<int>& labels) {
+  auto has_face_at = [&](Vertex x, int label) {
+    for (Face g : CGAL::faces_around_target(mesh.halfedge(x), mesh)) {
+      if (label_of(labels, g) == label) return true;
+    }
+    return false;
+  };
+  // A worklist of faces to look at; a move can only change the faces around its corners.
+  std::vector<Face> work(mesh.faces().begin(), mesh.faces().end());
+  std::vector<char> queued(mesh.number_of_faces(), 1);
+  int changed = 0;
+  while (!work.empty()) {
+    const Face f = work.back();
+    work.pop_back();
+    queued[f.idx()] = 0;
+    const int r = labels[f.idx()];
+    if (r == removed) continue;
+    // The inner edge h; the border edges are next(h) and prev(h), meeting at the apex.
+    Halfedge inner = Mesh::null_halfedge();
+    int inside = 0;
+    bool open = false;
+    for (Halfedge h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) {
+      const int across = label_of(labels, mesh.face(mesh.opposite(h)));
+      if (across == r) {
+        ++inside;
+        inner = h;
+      }
+      open = open || across == removed;
+    }
+    if (inside != 1 || open) continue;
+    const Halfedge e1 = mesh.next(inner), e2 = mesh.prev(inner); // e1 ends at the apex, e2 leaves it
+    const int s1 = label_of(labels, mesh.face(mesh.opposite(e1)));
+    const int s2 = label_of(labels, mesh.face(mesh.opposite(e2)));
+    int to = removed;
+    if (s1 == s2) to = s1;
+    else if (s1 < r && !has_face_at(mesh.target(e2), s1)) to = s1; // s1 gains the corner e2 leads to
+    else if (s2 < r && !has_face_at(mesh.source(e1), s2)) to = s2; // s2 gains the corner e1 starts at
+    if (to == removed) continue;
+    labels[f.idx()] = to;
+    ++changed;
+    for (Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) {
+      for (Face g : CGAL::faces_around_target(mesh.halfedge(v), mesh)) {
+        if (g != Mesh::null_face() && !queued[g.idx()]) {
+          queued[g.idx()] = 1;
+          work.push_back(g);
+        }
+      }
+    }
   }
   return changed;
 }
@@ -367,7 +586,8 @@ AutoDecomposition auto_decompose(const Mesh& mesh, int k, const AutoDecomposeOpt
 
   for (int round = 0; round < options.max_repair_rounds; ++round) {
     const int changed = merge_fragments(mesh, result.labels) + join_pinches(mesh, result.labels) +
-                        cut_bands(mesh, result.labels);
+                        cut_bands(mesh, result.labels) +
+                        peel_ears(mesh, result.labels);
     result.repairs += changed;
     if (changed == 0) break;
   }

@@ -6,10 +6,12 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/SparseQR>
 
+#include "test_support.hpp"
 #include "zipit/auto_decompose.hpp"
 #include "zipit/constraints.hpp"
 #include "zipit/decomposition.hpp"
 #include "zipit/detail/symmetric_dirichlet_kernel.hpp"
+#include "zipit/mesh_io.hpp"
 #include "zipit/parameterization.hpp"
 #include "zipit/shapes.hpp"
 #include "zipit/symmetric_dirichlet.hpp"
@@ -27,6 +29,14 @@ Eigen::Index rank_of(const Eigen::SparseMatrix<double>& A) {
 }
 
 double kernel_energy(const Eigen::Matrix2d& J) { return J.squaredNorm() * (1 + 1 / std::pow(J.determinant(), 2)); }
+
+// Flipped or degenerate triangles of the Tutte start.
+int start_flips(const Decomposition& d) {
+  const UvLayout layout = uv_layout(d);
+  RestTriangles rest;
+  for (const Cylinder& c : d.cylinders) append_rest_triangles(c.cut.mesh, Eigen::Index(layout.offset[c.label]), rest);
+  return flipped_triangles(rest, initial_parameterization(d, layout));
+}
 
 } // namespace
 
@@ -175,4 +185,53 @@ TEST_CASE("parameterization: an auto-decomposed capsule parameterizes flip-free"
   CHECK(p.converged);
   CHECK(p.energy < p.initial_energy);
   CHECK(p.cylinders.size() == 3);
+}
+
+TEST_CASE("parameterization: a band-shaped cell split by auto_decompose starts flip-free", "[param][auto_decompose]") {
+  // The middle Voronoi cell of a long capsule wraps around it (two transition loops). Cutting it
+  // open with a one-face-wide strip handed to a neighbour gave that neighbour a tongue whose every
+  // corner lies on its transition loop: the Tutte start squeezed it to degenerate triangles.
+  const Mesh capsule = make_capsule({1.0, 8.0, 32});
+  const AutoDecomposition a = auto_decompose(capsule, 3);
+  REQUIRE(a.repairs > 0);
+  CHECK(start_flips(a.decomposition) == 0);
+  const Parameterization p = parameterize(capsule, a.decomposition);
+  CHECK(p.flipped == 0);
+  CHECK(p.converged);
+  CHECK(p.energy < p.initial_energy);
+}
+
+TEST_CASE("parameterization: homer in six cylinders starts and ends flip-free", "[param][cgal]") {
+  const auto file = test::cgal_mesh("homer");
+  if (file.empty()) {
+    WARN("skipped: homer.off not found in " << test::cgal_mesh_dir());
+    return;
+  }
+  const Mesh mesh = read_mesh(file).mesh;
+  const AutoDecomposition a = auto_decompose(mesh, 6);
+  CHECK(start_flips(a.decomposition) == 0);
+  const Parameterization p = parameterize(mesh, a.decomposition);
+  CHECK(p.flipped == 0);
+  CHECK(p.converged);
+  CHECK(std::isfinite(p.initial_energy));
+  CHECK(p.energy < p.initial_energy);
+}
+
+TEST_CASE("parameterization: auto-decomposed CGAL meshes start and end flip-free for k = 2..8", "[param][cgal][slow]") {
+  for (const char* name : {"homer", "cow", "mushroom"}) {
+    const auto file = test::cgal_mesh(name);
+    if (file.empty()) {
+      WARN("skipped: " << name << ".off not found in " << test::cgal_mesh_dir());
+      continue;
+    }
+    const Mesh mesh = read_mesh(file).mesh;
+    for (int k = 2; k <= 8; ++k) {
+      INFO(name << ", k = " << k);
+      const AutoDecomposition a = auto_decompose(mesh, k);
+      CHECK(start_flips(a.decomposition) == 0);
+      const Parameterization p = parameterize(mesh, a.decomposition);
+      CHECK(p.flipped == 0);
+      CHECK(p.converged);
+    }
+  }
 }

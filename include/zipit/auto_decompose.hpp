@@ -6,8 +6,11 @@
 // counts as one extremity. A small geodesic hole is punched at each picked extremity and the
 // surface is split into geodesic Voronoi cells around the extremities. Cells that are not annuli
 // are repaired (stray fragments merged into a neighbour, cells touching themselves at a vertex
-// relabelled there, band-shaped cells cut open by a strip given to a neighbour) until the
-// labelling validates.
+// relabelled there, a band-shaped cell - one wrapped around the surface, with two transition
+// loops - split between its hole, which keeps the faces nearest to it, and its neighbours) until
+// the labelling validates, and the borders are cleaned of one-face-wide teeth and tongues: the
+// parameterization lays each transition loop out on a straight line, which squeezes a thin strip
+// that has every corner on that loop flat.
 #include <vector>
 
 #include "zipit/decomposition.hpp"
