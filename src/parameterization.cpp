@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include <Eigen/SparseCholesky>
 #ifdef ZIPIT_HAVE_CHOLMOD
@@ -269,12 +270,44 @@ Eigen::VectorXd initial_parameterization(const Decomposition& d, const UvLayout&
     const Eigen::Index size = 2 * Eigen::Index(c.cut.mesh.number_of_vertices());
     tutte_cylinder(c, l, c.seam_length, transition, X.segment(begin, size));
   }
-  // The uniform scale s minimizing s^2 a + s^-2 b: s^4 = b / a.
+  // The uniform scale s minimizing s^2 a + s^-2 b: s^4 = b / a. Left unscaled when a triangle
+  // came out degenerate (b infinite), so the caller can still tell which ones.
   const RestTriangles rest = rest_of(d, layout);
   const auto [a, b] = scale_terms(rest, X);
-  X *= std::pow(b / a, 0.25);
+  if (std::isfinite(b)) X *= std::pow(b / a, 0.25);
   return X;
 }
+
+namespace {
+
+// What to tell the user when the Tutte start squeezed triangles flat. The uniform Tutte
+// embedding of a cut cylinder is flip-free in exact arithmetic; in double precision it
+// degenerates only where a long, thin strip of faces has every corner on one loop, which is laid
+// out as one straight line: the strip is squeezed against it exponentially in its length.
+std::string squeezed_message(const Decomposition& d, const RestTriangles& rest, const Eigen::VectorXd& X) {
+  int count = 0;
+  std::size_t first = 0;
+  for (std::size_t t = 0; t < rest.area.size(); ++t) {
+    if (!(triangle_jacobian(rest, t, X).determinant() > 0)) {
+      if (count++ == 0) first = t;
+    }
+  }
+  std::size_t local = first;
+  const Cylinder* where = &d.cylinders.front();
+  for (const Cylinder& c : d.cylinders) {
+    where = &c;
+    if (local < c.cut.mesh.number_of_faces()) break;
+    local -= c.cut.mesh.number_of_faces();
+  }
+  return "parameterization: cylinder " + std::to_string(where->label) + " cannot be laid out flip-free: " +
+         std::to_string(count) + " triangle" + (count == 1 ? " is" : "s are") + " squeezed flat, first near face " +
+         std::to_string(where->cut.surface_face[local].idx()) +
+         " of the mesh, where a long strip of the cylinder's faces, one or two faces wide, has all its "
+         "corners on one of its boundary loops (each loop is laid out on a straight line); relabel the strip "
+         "(give it to the region or hole beside it) or make it wider";
+}
+
+} // namespace
 
 Parameterization parameterize(const Mesh& mesh, const Decomposition& d, const ParamOptions& options) {
   options.validate();
@@ -299,7 +332,7 @@ Parameterization parameterize(const Mesh& mesh, const Decomposition& d, const Pa
   clock = Clock::now();
   Eigen::VectorXd X = initial_parameterization(d, system.layout);
   const RestTriangles rest = rest_of(d, system.layout);
-  if (flipped_triangles(rest, X) > 0) throw std::logic_error("parameterization: the Tutte start has flipped triangles");
+  if (flipped_triangles(rest, X) > 0) throw Error(squeezed_message(d, rest, X));
   Eigen::VectorXd z(Eigen::Index(basis.free_variables.size()));
   for (std::size_t j = 0; j < basis.free_variables.size(); ++j) z[Eigen::Index(j)] = X[Eigen::Index(basis.free_variables[j])];
   X = N * z; // exactly feasible

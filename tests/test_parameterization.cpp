@@ -11,6 +11,7 @@
 #include "zipit/constraints.hpp"
 #include "zipit/decomposition.hpp"
 #include "zipit/detail/symmetric_dirichlet_kernel.hpp"
+#include "zipit/error.hpp"
 #include "zipit/mesh_io.hpp"
 #include "zipit/parameterization.hpp"
 #include "zipit/shapes.hpp"
@@ -234,4 +235,32 @@ TEST_CASE("parameterization: auto-decomposed CGAL meshes start and end flip-free
       CHECK(p.converged);
     }
   }
+}
+
+TEST_CASE("parameterization: a long thin strip along a loop is refused naming the cylinder", "[param][errors]") {
+  // An open tube whose last rings are removed except one column of quads: a strip two triangles
+  // wide sticking out of the tube, every corner on the open loop. Split at its chords it still
+  // squeezes flat against the loop's line once it is a dozen rings long; a short one is fine.
+  const Mesh tube = make_tube({1.0, 10.0, 16, 41, false});
+  auto labels_with_strip_from = [&](double z0) {
+    std::vector<int> labels;
+    for (Face f : tube.faces()) {
+      Eigen::Vector3d c = Eigen::Vector3d::Zero();
+      for (Vertex v : CGAL::vertices_around_face(tube.halfedge(f), tube)) {
+        c += Eigen::Vector3d(tube.point(v).x(), tube.point(v).y(), tube.point(v).z()) / 3;
+      }
+      const double angle = std::atan2(c.y(), c.x());
+      const bool strip = angle > 0 && angle < 2 * pi / 16;
+      labels.push_back(c.z() > z0 && !strip ? -1 : 0);
+    }
+    return labels;
+  };
+  const Decomposition short_strip = decompose(tube, labels_with_strip_from(9.0));
+  CHECK(start_flips(short_strip) == 0);
+  CHECK(parameterize(tube, short_strip).flipped == 0);
+  const Decomposition long_strip = decompose(tube, labels_with_strip_from(6.0));
+  REQUIRE_THROWS_AS(parameterize(tube, long_strip), Error);
+  REQUIRE_THROWS_WITH(parameterize(tube, long_strip),
+                      Catch::Matchers::Contains("cylinder 0") && Catch::Matchers::Contains("squeezed flat") &&
+                          Catch::Matchers::Contains("strip"));
 }

@@ -59,10 +59,15 @@ struct Parameterization {
 
 /// Feasible flip-free start: every cylinder on a rectangle by uniform Tutte weights with the seam
 /// periodic (orbifold-Tutte style), loops horizontal and transition edges of one common length so
-/// Int holds, then scaled uniformly to the best isometric fit. Returns the stacked X.
+/// Int holds, then scaled uniformly to the best isometric fit (not scaled when a triangle came out
+/// degenerate, see parameterize()). Returns the stacked X.
 Eigen::VectorXd initial_parameterization(const Decomposition& decomposition, const UvLayout& layout);
 
-/// The whole stage: constraints, elimination, initialization, optimization.
+/// The whole stage: constraints, elimination, initialization, optimization. Throws zipit::Error
+/// naming the cylinder and a mesh face when the start is not flip-free: that happens (in double
+/// precision) only where a long strip of a cylinder, a face or two wide, has every corner on one
+/// of its loops, which squeezes it flat against that loop's straight line; auto_decompose()
+/// leaves no such strips.
 Parameterization parameterize(const Mesh& mesh, const Decomposition& decomposition,
                               const ParamOptions& options = {});
 
