@@ -7,23 +7,16 @@
 
 #include "zipit/detail/atomic_file.hpp"
 
+#include "zipit/detail/stats.hpp"
 #include "zipit/error.hpp"
 
 namespace zipit {
 
-namespace {
-// Shortest form: "-2", "0.5", not "-2.000000".
-std::string detail_number(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-} // namespace
 
 void PlanOptions::validate() const {
   if (!(marker_spacing > 0) || !std::isfinite(marker_spacing)) throw Error("the marker spacing must be positive");
   if (!(seam_allowance >= 0) || !std::isfinite(seam_allowance)) {
-    throw Error("--seam-allowance must be a number of mm >= 0 (got " + detail_number(seam_allowance) + ")");
+    throw Error("--seam-allowance must be a number of mm >= 0 (got " + detail::short_number(seam_allowance) + ")");
   }
   if (!(tick_mm > 0) || !(text_mm > 0)) throw Error("marker sizes must be positive");
 }

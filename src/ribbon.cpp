@@ -16,6 +16,7 @@
 
 #include "zipit/decomposition.hpp"
 #include "zipit/detail/far_loop.hpp"
+#include "zipit/detail/stats.hpp"
 #include "zipit/error.hpp"
 #include "zipit/parameterization.hpp"
 #include "zipit/spiral.hpp"
@@ -510,17 +511,9 @@ RibbonMetrics measure_ribbon(const Ribbon& ribbon, const Mesh& surface, std::siz
   m.triangles = ribbon.triangles.size();
   const Mesh rm = ribbon.mesh();
   for (Vertex v : rm.vertices()) m.interior_vertices += !rm.is_border(v, false);
-  double sum = 0, sum2 = 0;
-  for (const auto& r : ribbon.rulings) {
-    const double len = (ribbon.vertices[r[0]].position - ribbon.vertices[r[1]].position).norm();
-    sum += len;
-    sum2 += len * len;
-  }
-  if (!ribbon.rulings.empty()) {
-    const double k = double(ribbon.rulings.size());
-    m.width_mean = sum / k;
-    m.width_cv = std::sqrt(std::max(0.0, sum2 / k - m.width_mean * m.width_mean)) / m.width_mean;
-  }
+  std::vector<double> lengths;
+  for (const auto& r : ribbon.rulings) lengths.push_back((ribbon.vertices[r[0]].position - ribbon.vertices[r[1]].position).norm());
+  detail::mean_and_cv(lengths, m.width_mean, m.width_cv);
   const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(surface);
   m.bbox_diagonal = std::sqrt(std::pow(box.xmax() - box.xmin(), 2) + std::pow(box.ymax() - box.ymin(), 2) +
                               std::pow(box.zmax() - box.zmin(), 2));

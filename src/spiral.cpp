@@ -11,18 +11,11 @@
 
 #include "zipit/detail/far_loop.hpp"
 #include "zipit/detail/uv_locator.hpp"
+#include "zipit/detail/stats.hpp"
 #include "zipit/error.hpp"
 
 namespace zipit {
 
-namespace {
-// Shortest form: "-2", "0.5", not "-2.000000".
-std::string detail_number(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-} // namespace
 
 namespace {
 
@@ -111,11 +104,11 @@ void SpiralOptions::validate(const Decomposition& d) const {
   for (std::size_t i = 0; i < windings.size(); ++i) {
     if (!std::isfinite(windings[i]) || windings[i] < 0 || (windings[i] == 0 && !(width > 0))) {
       throw Error("windings for cylinder " + std::to_string(i) + " must be positive (got " +
-                  detail_number(windings[i]) + ")");
+                  detail::short_number(windings[i]) + ")");
     }
   }
   bool all_windings = !windings.empty() && std::all_of(windings.begin(), windings.end(), [](double w) { return w > 0; });
-  if (!all_windings && !(width > 0)) throw Error("the ribbon width must be positive (got " + detail_number(width) + ")");
+  if (!all_windings && !(width > 0)) throw Error("the ribbon width must be positive (got " + detail::short_number(width) + ")");
   if (!order.empty()) {
     if (order.size() != n) {
       throw Error("--order names " + std::to_string(order.size()) + " cylinders, but there are " + std::to_string(n));
@@ -375,17 +368,9 @@ Spiral make_spiral(const Mesh& mesh, const Decomposition& d, const Parameterizat
       for (std::size_t k = 1; k < pts.size(); ++k) sp.rulings.push_back({pts[k - 1].second, pts[k].second});
     }
   }
-  double sum = 0, sum2 = 0;
-  for (const auto& r : sp.rulings) {
-    const double len = (sp.points[r.upper].position - sp.points[r.lower].position).norm();
-    sum += len;
-    sum2 += len * len;
-  }
-  if (!sp.rulings.empty()) {
-    const double k = double(sp.rulings.size());
-    sp.spacing_mean = sum / k;
-    sp.spacing_cv = std::sqrt(std::max(0.0, sum2 / k - sp.spacing_mean * sp.spacing_mean)) / sp.spacing_mean;
-  }
+  std::vector<double> lengths;
+  for (const auto& r : sp.rulings) lengths.push_back((sp.points[r.upper].position - sp.points[r.lower].position).norm());
+  detail::mean_and_cv(lengths, sp.spacing_mean, sp.spacing_cv);
   // Kinks at the crossings.
   for (std::size_t li = 1; li < sp.lines.size(); ++li) {
     if (sp.lines[li].cylinder == sp.lines[li - 1].cylinder) continue;
