@@ -10,6 +10,8 @@
 
 #include <Eigen/SparseCholesky>
 #ifdef ZIPIT_HAVE_CHOLMOD
+#include <dlfcn.h>
+
 #include <Eigen/CholmodSupport>
 #endif
 
@@ -237,15 +239,18 @@ public:
   }
   void analyze(const Eigen::SparseMatrix<double>& H) {
     const auto lock = guard();
+    const SerialOpenMP serial;
     solver_.analyzePattern(H);
   }
   bool factorize(const Eigen::SparseMatrix<double>& H) {
     const auto lock = guard();
+    const SerialOpenMP serial;
     solver_.factorize(H);
     return solver_.info() == Eigen::Success;
   }
   Eigen::VectorXd solve(const Eigen::VectorXd& b) {
     const auto lock = guard();
+    const SerialOpenMP serial;
     return solver_.solve(b);
   }
 
@@ -261,6 +266,46 @@ private:
     return {};
 #endif
   }
+
+#ifdef ZIPIT_HAVE_CHOLMOD
+  // Debian's CHOLMOD runs each supernode in an OpenMP region with a fixed team of four threads.
+  // On a two-core machine they spin and wake each other through the kernel for every supernode:
+  // a 33k-face T took 3.6 s instead of 2.7 s. While CHOLMOD runs (under the lock above), OpenMP
+  // regions are made inactive, so it runs on the calling thread only. The OpenMP runtime is
+  // looked up at run time: it is CHOLMOD's dependency, not zipit's, and may be absent.
+  class SerialOpenMP {
+  public:
+    SerialOpenMP() {
+      if (api().set && api().get) {
+        saved_ = api().get();
+        api().set(0);
+      }
+    }
+    ~SerialOpenMP() {
+      if (saved_ >= 0) api().set(saved_);
+    }
+    SerialOpenMP(const SerialOpenMP&) = delete;
+    SerialOpenMP& operator=(const SerialOpenMP&) = delete;
+
+  private:
+    struct Api {
+      void (*set)(int) = nullptr;
+      int (*get)() = nullptr;
+    };
+    static const Api& api() {
+      static const Api functions = [] {
+        Api a;
+        a.set = reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "omp_set_max_active_levels"));
+        a.get = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "omp_get_max_active_levels"));
+        return a;
+      }();
+      return functions;
+    }
+    int saved_ = -1;
+  };
+#else
+  struct SerialOpenMP {};
+#endif
 
 #ifdef ZIPIT_HAVE_CHOLMOD
   Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver_;
