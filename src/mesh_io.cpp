@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <system_error>
@@ -162,6 +163,30 @@ MeshFormat mesh_format_from_path(const fs::path& path) {
               " of " + quoted(path) + "; zipit reads .off, .obj, .ply and .stl");
 }
 
+// A binary STL (one that does not start with "solid") holds exactly 84 + 50 n bytes for the n
+// triangles its header announces. Checked here so a cut-off download is named as such instead
+// of as a parse failure, and a corrupt count cannot make the reader reserve gigabytes.
+void check_binary_stl_size(std::istream& in, std::uintmax_t size, const fs::path& path) {
+  char head[84] = {};
+  in.read(head, sizeof head);
+  const std::streamsize got = in.gcount();
+  in.clear();
+  in.seekg(0);
+  if (got >= 5 && std::string(head, 5) == "solid") return; // ASCII (or a binary one that says "solid")
+  if (got < 84) {
+    throw Error("STL file " + quoted(path) + " is truncated: " + std::to_string(size) +
+                " bytes, less than the 84-byte header of a binary STL");
+  }
+  std::uint32_t triangles = 0;
+  std::memcpy(&triangles, head + 80, 4); // little-endian, as on every platform zipit builds for
+  const std::uintmax_t expected = 84 + 50 * std::uintmax_t(triangles);
+  if (size != expected) {
+    throw Error("binary STL file " + quoted(path) + " announces " + std::to_string(triangles) + " triangles, so it should be " +
+                std::to_string(expected) + " bytes, but it is " + std::to_string(size) +
+                (size < expected ? " (truncated)" : " (corrupt header)"));
+  }
+}
+
 PolygonSoup read_polygon_soup(const fs::path& path) {
   const MeshFormat format = mesh_format_from_path(path);
   std::error_code ec;
@@ -186,7 +211,10 @@ PolygonSoup read_polygon_soup(const fs::path& path) {
       break;
     case MeshFormat::obj: ok = CGAL::IO::read_OBJ(in, soup.points, soup.polygons); break;
     case MeshFormat::ply: ok = CGAL::IO::read_PLY(in, soup.points, soup.polygons); break;
-    case MeshFormat::stl: ok = CGAL::IO::read_STL(in, soup.points, soup.polygons); break;
+    case MeshFormat::stl:
+      check_binary_stl_size(in, size, path);
+      ok = CGAL::IO::read_STL(in, soup.points, soup.polygons);
+      break;
     }
   } catch (const Error&) {
     throw;

@@ -22,9 +22,11 @@ add_executable(zipit_tests
   test_spiral.cpp
   test_ribbon.cpp
   test_cli_make.cpp
+  test_cli_catalogue.cpp
   test_threads.cpp
 )
 target_link_libraries(zipit_tests PRIVATE zipit::zipit Catch2::Catch2)
+target_compile_definitions(zipit_tests PRIVATE ZIPIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 zipit_target_warnings(zipit_tests)
 if(TARGET zipit_cli)
   target_compile_definitions(zipit_tests PRIVATE ZIPIT_CLI_PATH="$<TARGET_FILE:zipit_cli>")

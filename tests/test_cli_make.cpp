@@ -31,7 +31,12 @@
 #include <nlohmann/json.hpp>
 
 using nlohmann::json;
+using zipit::test::check_one_line_error;
+using zipit::test::entries;
+using zipit::test::project_data;
+using zipit::test::quoted;
 using zipit::test::Run;
+using zipit::test::t_shape_args;
 using Catch::Matchers::Contains;
 using Eigen::Vector2d;
 namespace fs = std::filesystem;
@@ -41,21 +46,6 @@ namespace {
 
 // ---- the project's data and running the program ---------------------------------------------
 
-// data/ of the source tree (this file is tests/test_cli_make.cpp; CMake compiles it by its full
-// path, so __FILE__ is absolute).
-fs::path project_data(const std::string& name) {
-  const fs::path p = fs::path(__FILE__).parent_path().parent_path() / "data" / name;
-  INFO("project data file " << p);
-  REQUIRE(fs::is_regular_file(p));
-  return p;
-}
-
-std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
-
-// "MESH --labels LABELS" for the bundled T shape.
-std::string t_shape_args() {
-  return quoted(project_data("t_shape.off")) + " --labels " + quoted(project_data("t_shape.labels"));
-}
 
 json read_json(const fs::path& path) {
   std::ifstream in(path);
@@ -133,11 +123,6 @@ std::string sheet_name(int k, const std::string& ext) {
   return buf;
 }
 
-std::set<std::string> entries(const fs::path& dir) {
-  std::set<std::string> names;
-  for (const auto& e : fs::directory_iterator(dir)) names.insert(e.path().filename().string());
-  return names;
-}
 
 // `value` with every object key that contains "seconds" removed, recursively (timings).
 json without_timings(const json& value) {
@@ -419,13 +404,6 @@ Run run_prefixed(const std::string& prefix, const std::string& args, const test:
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, test::read_text(err_file)};
 }
 
-void check_one_line_error(const Run& run, const std::string& phrase) {
-  INFO("stderr: " << run.err);
-  CHECK(run.exit_code == 2);
-  CHECK(std::count(run.err.begin(), run.err.end(), '\n') == 1);
-  CHECK((!run.err.empty() && run.err.back() == '\n'));
-  CHECK_THAT(run.err, Contains(phrase));
-}
 
 } // namespace
 
@@ -938,45 +916,6 @@ TEST_CASE("cli make: --stop-after spiral writes the curve of a full run and its 
 }
 
 // ---- bad input --------------------------------------------------------------------------------
-
-TEST_CASE("cli make: bad input and options exit with 2, one line on stderr, and no folder",
-          "[cli][make][errors]") {
-  test::ScratchDir dir;
-  const std::string mesh = quoted(project_data("t_shape.off"));
-  const std::string t = t_shape_args();
-  test::write_text(dir / "short.labels", "0 1 2\n");
-  struct Case {
-    std::string what, args, phrase;
-  };
-  const std::vector<Case> cases{
-      {"missing mesh file", quoted(dir / "nope.off") + " --labels " + quoted(project_data("t_shape.labels")),
-       "does not exist"},
-      {"labels of the wrong length", mesh + " --labels " + quoted(dir / "short.labels"), "4200 faces"},
-      {"--auto and --labels together", t + " --auto 3", "--auto"},
-      {"neither --auto nor --labels", mesh, "--labels"},
-      {"--width -5", t + " --width -5", "--width"},
-      {"--width 10000 (wider than a cylinder)", t + " --width 10000", "too wide"},
-      {"--bed 10x10 (not even room for the margin)", t + " --bed 10x10", "bed"},
-      {"--bed 20x20 (smaller than one triangle)", t + " --bed 20x20", "smaller than one triangle"},
-      {"--bed banana", t + " --bed banana", "banana"},
-      {"--order 0,1,7 (no cylinder 7)", t + " --order 0,1,7", "cylinder 7"},
-      {"--order 0,0,1", t + " --order 0,0,1", "twice"},
-      {"--windings 1,-2,1", t + " --windings 1,-2,1", "positive"},
-      {"--windings 1,2 (wrong count)", t + " --windings 1,2", "3 cylinders"},
-      {"--seam-allowance -1", t + " --seam-allowance -1", "--seam-allowance"},
-      {"--solver foo", t + " --solver foo", "foo"},
-      {"--stop-after ribbon", t + " --stop-after ribbon", "ribbon"},
-      {"--size 0", t + " --size 0", "--size"},
-  };
-  for (const Case& c : cases) {
-    INFO(c.what << ": zipit make " << c.args);
-    const fs::path out = dir / "nested" / "out";
-    const Run run = test::zipit_cli("make " + c.args + " --quiet --out " + quoted(out), dir);
-    check_one_line_error(run, c.phrase);
-    CHECK_FALSE(fs::exists(dir / "nested")); // not even the parent folder it would have made
-  }
-  CHECK(entries(dir.path()) == std::set<std::string>{"short.labels", "stdout.txt", "stderr.txt"});
-}
 
 TEST_CASE("cli make: --out naming an existing file fails and leaves the file alone", "[cli][make][errors]") {
   test::ScratchDir dir;

@@ -15,6 +15,7 @@
 
 #include "options.hpp"
 #include "report.hpp"
+#include "zipit/detail/stats.hpp"
 #include "zipit/zipit.hpp"
 
 #include <CGAL/Polygon_mesh_processing/bbox.h>
@@ -317,7 +318,16 @@ int run_make(const zipit::cli::MakeArgs& a) {
   std::tie(o.unfold.bed_width, o.unfold.bed_height) = zipit::cli::parse_bed(a.bed);
   o.plan.seam_allowance = a.seam_allowance;
   if (!(a.size > 0) || !std::isfinite(a.size)) throw zipit::Error("--size must be a positive number of mm");
-  if (!(a.width >= 0) || !std::isfinite(a.width)) throw zipit::Error("--width must be a positive number of mm");
+  // 0 means "pick one" to the library, but a user who types --width 0 asked for no ribbon.
+  if (a.width_given ? !(a.width > 0) : !(a.width >= 0) || !std::isfinite(a.width)) {
+    throw zipit::Error("--width must be a positive number of mm (got " + zipit::detail::short_number(a.width) + ")");
+  }
+  for (std::size_t c = 0; c < a.windings.size(); ++c) {
+    if (!(a.windings[c] > 0) || !std::isfinite(a.windings[c])) {
+      throw zipit::Error("--windings: the windings of cylinder " + std::to_string(c) + " must be positive (got " +
+                         zipit::detail::short_number(a.windings[c]) + ")");
+    }
+  }
 
   const auto start = std::chrono::steady_clock::now();
   const zipit::Mesh mesh = zipit::read_mesh(a.mesh).mesh;
@@ -471,7 +481,10 @@ int main(int argc, char** argv) {
     if (*o.info_cmd) return run_info(o.mesh_path, o.as_json);
     if (*o.shape_cmd) return run_shape(o.shape_name, o.resolution, o.closed, o.shape_out);
     if (*o.decompose_cmd) return run_decompose(o.decompose_mesh, o.auto_k, o.decompose_labels_in, o.decompose_out);
-    if (*o.make_cmd) return run_make(o.make_args);
+    if (*o.make_cmd) {
+      o.make_args.width_given = o.make_cmd->count("--width") > 0;
+      return run_make(o.make_args);
+    }
     if (*o.param_cmd) return run_param(o.param_mesh, o.param_k, o.param_labels, o.param_solver, o.param_out, o.param_quiet);
   } catch (const zipit::Error& e) {
     std::cerr << "zipit: " << e.what() << "\n";

@@ -37,6 +37,7 @@ struct MakeArgs {
   std::string mesh, labels, solver = "newton", out = "zipit-out", bed = "600x400", stop_after;
   int auto_k = 0;
   double size = 500, width = 0, seam_allowance = 0;
+  bool width_given = false; // --width was on the command line (0 then is an error, not "pick one")
   std::vector<int> order;
   std::vector<double> windings, passing;
   bool quiet = false;

@@ -1,0 +1,236 @@
+// The bad-input catalogue: every input a user can get wrong, fed to `zipit make`, with the
+// behaviour the contract promises: exit code 2, one line on stderr naming the problem, and no
+// output folder (not even its parent). The library-level tests (test_mesh_io, test_mesh_build,
+// test_labels, test_decomposition, test_spiral) check the same refusals as zipit::Error.
+//
+// With ZIPIT_CATALOGUE_TABLE=FILE in the environment the test also writes the catalogue as a
+// Markdown table (input, what zipit said, exit code) to FILE, for the README and issue notes.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "cli_support.hpp"
+#include "test_support.hpp"
+#include "zipit/mesh_io.hpp"
+#include "zipit/shapes.hpp"
+
+#ifdef ZIPIT_CLI_PATH
+
+namespace fs = std::filesystem;
+namespace test = zipit::test;
+using test::quoted;
+
+namespace {
+
+// A closed tetrahedron in each format, and the pieces to break it with.
+const std::string tetra_off = "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n";
+const std::string tetra_obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n";
+const std::string tetra_ply =
+    "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+    "element face 4\nproperty list uchar int vertex_indices\nend_header\n"
+    "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n3 0 3 2\n";
+const double tetra_points[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+const int tetra_faces[4][3] = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
+
+std::string tetra_stl_ascii() {
+  std::string text = "solid tetra\n";
+  for (const auto& f : tetra_faces) {
+    text += "facet normal 0 0 0\nouter loop\n";
+    for (int v : f) {
+      text += "vertex " + std::to_string(tetra_points[v][0]) + " " + std::to_string(tetra_points[v][1]) + " " +
+              std::to_string(tetra_points[v][2]) + "\n";
+    }
+    text += "endloop\nendfacet\n";
+  }
+  return text + "endsolid tetra\n";
+}
+
+// Binary STL: 80-byte header, triangle count, 50 bytes per triangle (normal, corners, attribute).
+std::string tetra_stl_binary(std::uint32_t announced) {
+  std::string bytes(80, '\0');
+  auto put = [&](const void* p, std::size_t n) { bytes.append(static_cast<const char*>(p), n); };
+  put(&announced, 4);
+  for (const auto& f : tetra_faces) {
+    const float normal[3] = {0, 0, 0};
+    put(normal, sizeof normal);
+    for (int v : f) {
+      const float p[3] = {float(tetra_points[v][0]), float(tetra_points[v][1]), float(tetra_points[v][2])};
+      put(p, sizeof p);
+    }
+    const std::uint16_t attribute = 0;
+    put(&attribute, 2);
+  }
+  return bytes;
+}
+
+std::string before(const std::string& text, const std::string& marker) { return text.substr(0, text.find(marker)); }
+
+std::string replaced(std::string text, const std::string& what, const std::string& with) {
+  return text.replace(text.find(what), what.size(), with);
+}
+
+// A flat strip of n unit squares, two triangles each, as OFF, with extra faces appended.
+std::string strip_off(int n, const std::vector<std::string>& extra_points, const std::vector<std::string>& extra_faces) {
+  std::string points, faces;
+  for (int i = 0; i <= n; ++i) points += std::to_string(i) + " 0 0\n" + std::to_string(i) + " 1 0\n";
+  for (const std::string& p : extra_points) points += p + "\n";
+  int count = 0;
+  for (int i = 0; i < n; ++i) {
+    const int a = 2 * i, b = 2 * i + 1, c = 2 * i + 2, d = 2 * i + 3;
+    faces += "3 " + std::to_string(a) + " " + std::to_string(c) + " " + std::to_string(b) + "\n";
+    faces += "3 " + std::to_string(b) + " " + std::to_string(c) + " " + std::to_string(d) + "\n";
+    count += 2;
+  }
+  for (const std::string& f : extra_faces) faces += f + "\n", ++count;
+  return "OFF\n" + std::to_string(2 * (n + 1) + int(extra_points.size())) + " " + std::to_string(count) + " 0\n" +
+         points + faces;
+}
+
+// Labels text: one label per face of `mesh`, from a function of the face's centroid height.
+std::string labels_by_height(const zipit::Mesh& mesh, const std::function<int(double)>& label) {
+  std::string text;
+  for (zipit::Face f : mesh.faces()) {
+    double z = 0;
+    for (zipit::Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) z += mesh.point(v).z() / 3;
+    text += std::to_string(label(z)) + "\n";
+  }
+  return text;
+}
+
+// "0\n" for every face of `mesh` but the first `skip`.
+std::string zeros(const zipit::Mesh& mesh, std::size_t skip) {
+  std::string text;
+  for (std::size_t f = skip; f < mesh.number_of_faces(); ++f) text += "0\n";
+  return text;
+}
+
+struct Case {
+  std::string input;  // what is wrong, as a user would say it
+  std::string args;   // `zipit make` arguments before --out
+  std::string phrase; // what stderr must contain
+};
+
+} // namespace
+
+TEST_CASE("cli make: every entry of the bad-input catalogue exits with 2, one line, and no folder",
+          "[cli][make][errors][catalogue]") {
+  test::ScratchDir dir;
+  const fs::path d = dir.path();
+  auto file = [&](const std::string& name, const std::string& text) { return quoted(test::write_text(d / name, text)); };
+  auto binary = [&](const std::string& name, const std::string& bytes) {
+    std::ofstream(d / name, std::ios::binary) << bytes;
+    return quoted(d / name);
+  };
+  const std::string mesh = quoted(test::project_data("t_shape.off"));
+  const std::string t = test::t_shape_args();
+  const std::string auto2 = " --auto 2";
+
+  // Meshes for the region rows, written by the library.
+  zipit::write_mesh(d / "capsule.off", zipit::make_capsule());
+  const zipit::Mesh capsule = zipit::read_mesh(d / "capsule.off").mesh;
+  const zipit::Mesh tee = zipit::read_mesh(test::project_data("t_shape.off")).mesh;
+  fs::create_directories(d / "folder.off");
+
+  const std::vector<Case> cases{
+      // -- the mesh file
+      {"missing mesh file", quoted(d / "nope.off") + auto2, "does not exist"},
+      {"a directory instead of a file", quoted(d / "folder.off") + auto2, "is a directory"},
+      {"empty file", file("empty.off", "") + auto2, "is empty"},
+      {"unknown extension", file("mesh.xyz", "1 2 3\n") + auto2, "unknown mesh format '.xyz'"},
+      {"truncated OFF (faces missing)", file("trunc.off", before(tetra_off, "3 1 2 3")) + auto2,
+       "announces 4 faces but ends after 2"},
+      {"truncated OFF (inside a face)", file("trunc2.off", tetra_off.substr(0, tetra_off.size() - 4)) + auto2,
+       "but lists 1 numbers"},
+      {"truncated OBJ (inside a face line)", file("trunc.obj", tetra_obj.substr(0, tetra_obj.size() - 3)) + auto2,
+       "face 3 has 2 corners"},
+      {"truncated OBJ (inside a vertex line)", file("trunc2.obj", before(tetra_obj, "v 0 0 1") + "v 0 0\n") + auto2,
+       "cannot parse OBJ file"},
+      {"truncated PLY (faces missing)", file("trunc.ply", before(tetra_ply, "3 1 2 3")) + auto2,
+       "cannot parse PLY file"},
+      {"truncated PLY (header cut)", file("trunc2.ply", before(tetra_ply, "element face")) + auto2,
+       "cannot parse PLY file"},
+      {"truncated ASCII STL", file("trunc.stl", before(tetra_stl_ascii(), "endloop\nendfacet\nendsolid")) + auto2,
+       "cannot parse STL file"},
+      {"truncated binary STL", binary("trunc_binary.stl", tetra_stl_binary(4).substr(0, 84 + 2 * 50 + 20)) + auto2,
+       "announces 4 triangles, so it should be 284 bytes, but it is 204 (truncated)"},
+      {"binary STL announcing 2,000,000,000 triangles", binary("huge.stl", tetra_stl_binary(2000000000u)) + auto2,
+       "announces 2000000000 triangles"},
+      {"binary STL cut inside its header", binary("header.stl", std::string(40, 'x')) + auto2,
+       "less than the 84-byte header"},
+      {"huge face count in the header, no data", file("huge.off", "OFF\n3 2000000000 0\n0 0 0\n1 0 0\n0 1 0\n") + auto2,
+       "announces 3 vertices and 2000000000 faces"},
+      {"not a number", file("word.off", replaced(tetra_off, "1 0 0", "1 x 0")) + auto2, "'x' is not a number"},
+      {"NaN coordinate", file("nan.off", replaced(tetra_off, "1 0 0", "nan 0 0")) + auto2,
+       "vertex 1 has a non-finite coordinate"},
+      {"infinite coordinate", file("inf.off", replaced(tetra_off, "1 0 0", "1 inf 0")) + auto2,
+       "vertex 1 has a non-finite coordinate"},
+      {"vertex index out of range", file("index.off", replaced(tetra_off, "3 0 3 2", "3 0 3 9")) + auto2,
+       "refers to vertex 9, but the mesh has only 4 vertices"},
+      {"negative vertex index", file("negative.off", replaced(tetra_off, "3 0 3 2", "3 0 -3 2")) + auto2,
+       "refers to vertex -3"},
+      {"non-manifold edge (three faces on one edge)", file("fin.off", strip_off(1, {"0.5 0.5 1"}, {"3 1 2 4"})) + auto2,
+       "non-manifold edge (1, 2)"},
+      {"non-manifold vertex (two cones touching at a vertex)",
+       file("bowtie.off", strip_off(2, {"-1 -1 0", "-1 0 0"}, {"3 0 6 7"})) + auto2, "non-manifold vertex 0"},
+      {"zero-area face", file("flat.off", strip_off(2, {"0.5 0 0"}, {"3 0 6 2"})) + auto2, "is degenerate"},
+      {"duplicate faces", file("twice.off", strip_off(3, {}, {"3 2 4 3"})) + auto2, "are duplicates"},
+      {"several components",
+       file("two.off", "OFF\n6 2 0\n0 0 0\n1 0 0\n0 1 0\n5 0 0\n6 0 0\n5 1 0\n3 0 1 2\n3 3 4 5\n") + auto2,
+       "2 connected components"},
+      // -- the labels file
+      {"labels of the wrong length", mesh + " --labels " + file("short.labels", "0 1 2\n"), "4200 faces"},
+      {"a label that is not an integer", mesh + " --labels " + file("word.labels", "0 1 x\n" + zeros(tee, 3)),
+       "line 1: 'x' is not an integer"},
+      {"a negative label other than -1", mesh + " --labels " + file("minus.labels", "0 -2 1\n" + zeros(tee, 3)),
+       "line 1: label -2"},
+      {"missing labels file", mesh + " --labels " + quoted(d / "nope.labels"), "does not exist"},
+      {"a region that is a disk", quoted(d / "capsule.off") + " --labels " +
+                                      file("disk.labels", labels_by_height(capsule, [](double z) { return z > 1.0; })),
+       "is a disk with no hole"},
+      {"a region with three loops", mesh + " --labels " + file("one.labels", labels_by_height(tee, [](double) { return 0; })),
+       "has too many boundaries"},
+      // -- the options
+      {"--auto and --labels together", t + " --auto 3", "--auto"},
+      {"neither --auto nor --labels", mesh, "--labels"},
+      {"--order naming a missing cylinder", t + " --order 0,1,7", "cylinder 7"},
+      {"--order naming a cylinder twice", t + " --order 0,0,1", "twice"},
+      {"--windings with a negative entry", t + " --windings 1,-2,1", "positive"},
+      {"--windings 0", t + " --windings 1,0,1", "positive"},
+      {"--windings of the wrong count", t + " --windings 1,2", "3 cylinders"},
+      {"--width -5", t + " --width -5", "--width"},
+      {"--width 0", t + " --width 0", "--width"},
+      {"--width wider than a cylinder", t + " --width 10000", "too wide"},
+      {"--bed with no room inside the margin", t + " --bed 10x10", "bed"},
+      {"--bed smaller than one ruling", t + " --bed 20x20", "smaller than one triangle"},
+      {"--bed that is not WxH", t + " --bed banana", "banana"},
+      {"--seam-allowance -1", t + " --seam-allowance -1", "--seam-allowance"},
+      {"--solver foo", t + " --solver foo", "foo"},
+      {"--stop-after ribbon (not a stage one can stop after)", t + " --stop-after ribbon", "ribbon"},
+      {"--size 0", t + " --size 0", "--size"},
+  };
+
+  std::string table = "| input | zipit says (stderr) | exit |\n|---|---|---|\n";
+  for (const Case& c : cases) {
+    INFO(c.input << ": zipit make " << c.args);
+    const fs::path out = d / "nested" / "out";
+    const test::Run run = test::zipit_cli("make " + c.args + " --quiet --out " + quoted(out), dir);
+    test::check_one_line_error(run, c.phrase);
+    CHECK_FALSE(fs::exists(d / "nested")); // not even the parent folder it would have made
+    fs::remove_all(d / "nested");           // so one failure does not spill into the next case
+    std::string said = run.err.substr(0, run.err.find('\n'));
+    for (const fs::path& p : {d}) { // the scratch folder's name is noise in a table
+      for (std::size_t at; (at = said.find(p.string())) != std::string::npos;) said.replace(at, p.string().size(), "…");
+    }
+    for (std::size_t at = 0; (at = said.find('|', at)) != std::string::npos; at += 2) said.replace(at, 1, "\\|");
+    table += "| " + c.input + " | " + said + " | " + std::to_string(run.exit_code) + " |\n";
+  }
+  if (const char* path = std::getenv("ZIPIT_CATALOGUE_TABLE")) std::ofstream(path) << table;
+}
+
+#endif // ZIPIT_CLI_PATH
