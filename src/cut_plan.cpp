@@ -400,6 +400,45 @@ void write_sheet_dxf(const fs::path& path, const PlanSheet& sheet) {
   detail::write_file_atomically(path, out.str(), "sheet DXF");
 }
 
+// The straight-skeleton offset mitres every corner: a convex corner of angle a moves out by
+// distance / sin(a/2), which at the sharp tips of a ribbon's turns is many times the seam
+// allowance and runs into the neighbouring piece. Each offset vertex farther than
+// 2 distance from the outline's nearest vertex p (corners sharper than 60 degrees) is cut off:
+// replaced by the points where its two edges cross the line at 2 distance beyond p, across the
+// spike's direction (an SVG-style mitre limit). The outline near p lies behind p (it is the
+// corner the spike grew from), so the result still encloses the outline, and every point of it
+// is within 2.31 distance of the outline (sqrt(4 + 4/3): the cut ends lie at most
+// distance / cos(30 degrees) to the side).
+PlanPath bevel_spikes(PlanPath offset, const std::vector<Point>& outline, double allowance) {
+  const double distance = 2 * allowance;
+  std::vector<Vector2d> original;
+  for (const Point& q : outline) original.emplace_back(CGAL::to_double(q.x()), CGAL::to_double(q.y()));
+  const std::vector<Vector2d>& in = offset.points;
+  const std::size_t n = in.size();
+  std::vector<Vector2d> out;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vector2d& q = in[i];
+    const Vector2d* nearest = &original.front();
+    for (const Vector2d& p : original) {
+      if ((p - q).squaredNorm() < (*nearest - q).squaredNorm()) nearest = &p;
+    }
+    const Vector2d p = *nearest, u = (q - p).normalized();
+    const double reach = (q - p).norm();
+    const Vector2d& prev = in[(i + n - 1) % n];
+    const Vector2d& next = in[(i + 1) % n];
+    const double a = (prev - p).dot(u), b = (next - p).dot(u);
+    // Only a spike whose neighbours both lie inside the cut line is cut (always so at a mitre).
+    if (!(reach > distance * (1 + 1e-9)) || !(a < distance) || !(b < distance)) {
+      out.push_back(q);
+      continue;
+    }
+    out.push_back(prev + (q - prev) * ((distance - a) / (reach - a)));
+    out.push_back(next + (q - next) * ((distance - b) / (reach - b)));
+  }
+  offset.points = std::move(out);
+  return offset;
+}
+
 std::vector<PlanPath> offset_outline(const PlanPath& outline, double distance_mm, double tolerance_mm) {
   if (!(std::isfinite(distance_mm) && distance_mm > 0)) {
     throw Error("offset_outline: the distance must be positive and finite (got " + fixed(distance_mm, 6) + " mm)");
@@ -487,7 +526,7 @@ std::vector<PlanPath> offset_outline(const PlanPath& outline, double distance_mm
   std::vector<PlanPath> result;
   Polygon outer = *rings[outer_ring];
   outer.reverse_orientation();
-  result.push_back(to_path(outer));
+  result.push_back(bevel_spikes(to_path(outer), pts, distance_mm));
   for (std::size_t r = 0; r < rings.size(); ++r) {
     if (r == frame_ring || r == outer_ring || rings[r]->area() <= 0) continue;
     Polygon cavity = *rings[r];

@@ -96,8 +96,9 @@ PipelineResult run_pipeline(const Mesh& input, const PipelineOptions& o) {
 
   t = start("unfold");
   UnfoldOptions uo = o.unfold;
-  // Room for the seam allowance of both neighbours (sharp corners are mitred further out).
-  uo.margin += 2 * o.plan.seam_allowance;
+  // Room for the seam allowance of both neighbours: offset_outline keeps within 2.31 times the
+  // allowance of the outline (its mitre limit).
+  uo.margin += 2 * 2.35 * o.plan.seam_allowance;
   r.layout = unfold(r.ribbon, uo);
   r.seconds["unfold"] = lap(t);
 

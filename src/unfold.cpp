@@ -414,22 +414,22 @@ Layout unfold(const Ribbon& ribbon, const UnfoldOptions& options) {
           }
         }
       }
-      std::vector<char> grown(mask.size(), 0);
+      // The grown mask reaches `gap` cells beyond the piece's box on every side: the gap to a
+      // neighbour matters most there.
+      const int gw = sh.w + 2 * gap, gh = sh.h + 2 * gap;
+      std::vector<char> grown(std::size_t(gw) * std::size_t(gh), 0);
       for (int y = 0; y < sh.h; ++y) {
         for (int x = 0; x < sh.w; ++x) {
           if (!mask[std::size_t(y) * std::size_t(sh.w) + std::size_t(x)]) continue;
           sh.own.push_back({x, y});
-          for (int dy = -gap; dy <= gap; ++dy) {
-            for (int dx = -gap; dx <= gap; ++dx) {
-              const int gx = x + dx, gy = y + dy;
-              if (gx >= 0 && gy >= 0 && gx < sh.w && gy < sh.h) grown[std::size_t(gy) * std::size_t(sh.w) + std::size_t(gx)] = 1;
-            }
+          for (int gy = y; gy <= y + 2 * gap; ++gy) {
+            for (int gx = x; gx <= x + 2 * gap; ++gx) grown[std::size_t(gy) * std::size_t(gw) + std::size_t(gx)] = 1;
           }
         }
       }
-      for (int y = 0; y < sh.h; ++y)
-        for (int x = 0; x < sh.w; ++x)
-          if (grown[std::size_t(y) * std::size_t(sh.w) + std::size_t(x)]) sh.keep.push_back({x, y});
+      for (int y = 0; y < gh; ++y)
+        for (int x = 0; x < gw; ++x)
+          if (grown[std::size_t(y) * std::size_t(gw) + std::size_t(x)]) sh.keep.push_back({x - gap, y - gap});
       // Test the cells far from the first ones early: collisions show up sooner.
       std::stable_partition(sh.keep.begin(), sh.keep.end(), [](const std::pair<int, int>& c) { return (c.first + c.second) % 7 == 0; });
       shapes.push_back(std::move(sh));
@@ -437,7 +437,9 @@ Layout unfold(const Ribbon& ribbon, const UnfoldOptions& options) {
     if (shapes.empty()) throw std::logic_error("unfold: a piece does not fit the bed in any turn");
     auto free_at = [&](const std::vector<char>& occ, const Shape& sh, int x, int y) {
       for (const auto& [cx, cy] : sh.keep) {
-        if (occ[std::size_t(y + cy) * std::size_t(nx) + std::size_t(x + cx)]) return false;
+        const int gx = x + cx, gy = y + cy;
+        if (gx < 0 || gy < 0 || gx >= nx || gy >= ny) continue; // in the sheet's margin: no piece there
+        if (occ[std::size_t(gy) * std::size_t(nx) + std::size_t(gx)]) return false;
       }
       return true;
     };

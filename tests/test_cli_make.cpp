@@ -839,12 +839,10 @@ TEST_CASE("cli make: --seam-allowance 3 puts a 3 mm border around every outline"
   CHECK(long(pieces) == wide.report["unfold"]["pieces"].get<long>());
 }
 
-// Known to fail: the layout is made without the allowance (5 mm sheet margin and gaps), and
-// offset_outline mitres sharp corners (a corner of angle a moves out by 3 mm / sin(a/2)), so
-// grown outlines run off the sheet and into their neighbours. [!mayfail] keeps the suite green
-// while it shows the failure; drop the tag once make leaves room for the allowance.
+// The layout leaves room for the allowance (the margin grows by it) and offset_outline cuts sharp
+// corners at its mitre limit, so grown outlines stay on their sheet and clear of each other.
 TEST_CASE("cli make: --seam-allowance outlines stay on their sheet and clear of each other",
-          "[cli][make][!mayfail]") {
+          "[cli][make]") {
   const MakeRun& wide = good_run("--seam-allowance 3");
   const double w = wide.report["unfold"]["bed_mm"][0].get<double>(), h = wide.report["unfold"]["bed_mm"][1].get<double>();
   const std::vector<Sheet> sheets = read_sheets(wide);

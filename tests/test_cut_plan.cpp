@@ -162,6 +162,13 @@ double distance_to_boundary(const Vector2d& p, const PlanPath& path) {
   return best;
 }
 
+// Squared distance from p to the nearest vertex of the path.
+double distance_to_corners(const Vector2d& p, const PlanPath& path) {
+  double best = HUGE_VAL;
+  for (const Vector2d& q : path.points) best = std::min(best, (p - q).squaredNorm());
+  return best;
+}
+
 // Checks what an outward offset must satisfy and returns the offset outline.
 PlanPath check_offset(const PlanPath& original, double d, double tolerance = 0.01) {
   const std::vector<PlanPath> result = offset_outline(original, d, tolerance);
@@ -463,6 +470,29 @@ print(len(cuts), len(marks), len(texts))
 }
 
 // ---- offset --------------------------------------------------------------------------------
+
+TEST_CASE("cut_plan: sharp corners are cut at the mitre limit, so the offset stays near the outline",
+          "[cut_plan]") {
+  // A thin wedge with a 10 degree tip: a full mitre would reach 1 / sin(5 degrees) = 11.5 times
+  // the distance beyond it.
+  for (double tip_degrees : {10.0, 40.0, 59.0}) {
+    INFO("tip " << tip_degrees << " degrees");
+    const double half = tip_degrees / 2 * pi / 180, d = 2;
+    PlanPath wedge;
+    wedge.closed = true;
+    wedge.points = {{0, 0}, {100, -100 * std::tan(half)}, {100, 100 * std::tan(half)}};
+    const PlanPath out = check_offset(wedge, d);
+    double farthest = 0;
+    for (const Vector2d& q : out.points) farthest = std::max(farthest, std::sqrt(distance_to_corners(q, wedge)));
+    CHECK(farthest <= 2.31 * d);
+    CHECK(out.points.size() > 3); // the tip (at least) was cut
+  }
+  // Blunter corners (a hexagon's 120 degrees) keep their exact mitre: no extra vertex.
+  PlanPath hexagon;
+  hexagon.closed = true;
+  for (int k = 0; k < 6; ++k) hexagon.points.emplace_back(50 * std::cos(k * pi / 3), 50 * std::sin(k * pi / 3));
+  CHECK(check_offset(hexagon, 2).points.size() == 6);
+}
 
 TEST_CASE("cut_plan: offset of a square is the square grown by the distance", "[cut_plan]") {
   for (bool clockwise : {false, true}) {

@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include <cmath>
 #include <map>
 
@@ -79,6 +81,29 @@ void check_ribbon(const Ribbon& r) {
   for (const auto& [point, sum] : copies) REQUIRE(sum == 0);
 }
 
+double point_segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double t = ab.squaredNorm() > 0 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+  return (p - a - t * ab).norm();
+}
+
+// Smallest distance between the outlines of two pieces (they do not cross: then it is the
+// smallest vertex-to-edge distance either way).
+double outline_distance(const FlatPiece& p, const FlatPiece& q) {
+  double best = HUGE_VAL;
+  for (const auto& [from, to] : {std::pair{&p, &q}, std::pair{&q, &p}}) {
+    const std::size_t n = to->outline.size();
+    for (int v : from->outline) {
+      for (std::size_t k = 0; k < n; ++k) {
+        best = std::min(best, point_segment_distance(from->positions[std::size_t(v)],
+                                                     to->positions[std::size_t(to->outline[k])],
+                                                     to->positions[std::size_t(to->outline[(k + 1) % n])]));
+      }
+    }
+  }
+  return best;
+}
+
 void check_layout(const Ribbon& r, const Layout& layout, const UnfoldOptions& uo) {
   CHECK(layout.flipped == 0);
   double longest = 0;
@@ -106,6 +131,15 @@ void check_layout(const Ribbon& r, const Layout& layout, const UnfoldOptions& uo
     }
   }
   CHECK(triangles == r.triangles.size());
+  // Pieces on one sheet keep the margin between them (the gap a laser and a seam allowance need).
+  for (std::size_t a = 0; a < layout.pieces.size(); ++a) {
+    for (std::size_t b = 0; b < a; ++b) {
+      const FlatPiece &p = layout.pieces[a], &q = layout.pieces[b];
+      if (p.sheet != q.sheet) continue;
+      INFO("pieces " << a << " and " << b << " on sheet " << p.sheet);
+      CHECK(outline_distance(p, q) >= uo.margin * (1 - 1e-9));
+    }
+  }
   double zipped = 0;
   CHECK(flat_side_mismatch(r, layout, zipped) < 1e-6);
   CHECK(zipped > 0);

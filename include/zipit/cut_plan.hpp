@@ -100,6 +100,11 @@ void write_sheet_dxf(const std::filesystem::path& path, const PlanSheet& sheet);
 /// a laser's kerf. If the simplified outline would cross itself the original is used.
 /// Repeated consecutive points (also a last point equal to the first) are ignored.
 ///
+/// Corners sharper than 60 degrees are cut off at 2 distance_mm beyond the corner instead of
+/// mitred all the way (a mitre at a sharp corner reaches out many times the distance; this is
+/// the mitre limit 2 of SVG strokes), so every point of the result is within 2.31 distance_mm of
+/// the outline; square and blunter corners keep their exact mitre.
+///
 /// Result: the offset outline first, closed and counter-clockwise; then, when the offset closes
 /// off a cavity of the outside (a bay whose mouth is narrower than 2 distance_mm), that cavity's
 /// boundary, closed and clockwise (a hole; usually not worth cutting).
