@@ -213,6 +213,7 @@ TEST_CASE("cli make: every entry of the bad-input catalogue exits with 2, one li
       {"--solver foo", t + " --solver foo", "foo"},
       {"--stop-after ribbon (not a stage one can stop after)", t + " --stop-after ribbon", "ribbon"},
       {"--size 0", t + " --size 0", "--size"},
+      {"--up that is not an axis", t + " --up w", "--up 'w' is not an axis"},
   };
 
   std::string table = "| input | zipit says (stderr) | exit |\n|---|---|---|\n";

@@ -871,6 +871,17 @@ TEST_CASE("cli make: --seam-allowance outlines stay on their sheet and clear of 
 // CGAL's triangulate_hole_polyline with its default 3D Delaunay search space is not - the same
 // 197-vertex polygon gave different triangulations from one call to the next - which made this
 // fail in about half the runs before the fill moved to a CDT in the uv domain.)
+TEST_CASE("cli make: --up turns the preview's 3D view and nothing else", "[cli][make]") {
+  const MakeRun& z = good_run();
+  const MakeRun& y = good_run("--up y");
+  REQUIRE(y.run.exit_code == 0);
+  CHECK(test::read_text(y.out / "preview.svg") != test::read_text(z.out / "preview.svg"));
+  for (const char* name : {"ribbon.obj", "flat.obj", "sheet-01.svg", "sheet-01.dxf"}) {
+    INFO(name);
+    CHECK(test::read_text(y.out / name) == test::read_text(z.out / name));
+  }
+}
+
 TEST_CASE("cli make: two runs give byte-identical files", "[cli][make]") {
   const MakeRun& one = good_run();
   const MakeRun& two = good_run("", 1);

@@ -316,6 +316,8 @@ int run_make(const zipit::cli::MakeArgs& a) {
   o.spiral.passing = a.passing;
   o.param.solver = a.solver == "slim" ? zipit::ParamSolver::slim : zipit::ParamSolver::newton;
   std::tie(o.unfold.bed_width, o.unfold.bed_height) = zipit::cli::parse_bed(a.bed);
+  zipit::PreviewOptions preview_options;
+  preview_options.up = zipit::cli::parse_up(a.up);
   o.plan.seam_allowance = a.seam_allowance;
   if (!(a.size > 0) || !std::isfinite(a.size)) throw zipit::Error("--size must be a positive number of mm");
   // 0 means "pick one" to the library, but a user who types --width 0 asked for no ribbon.
@@ -431,7 +433,7 @@ int run_make(const zipit::cli::MakeArgs& a) {
     preview.title = fs::path(a.mesh).filename().string() + ": " + std::to_string(int(std::lround(run.plan.zipper_length / 10)) / 100.0).substr(0, 5) +
                     " m of zipper, " + std::to_string(run.layout.pieces.size()) + " pieces on " +
                     std::to_string(run.layout.sheets) + " sheets";
-    zipit::write_preview_svg(out.file("preview.svg"), preview);
+    zipit::write_preview_svg(out.file("preview.svg"), preview, preview_options);
     written.insert(written.end(), {"ribbon.obj", "flat.obj", "preview.svg"});
   }
   json seconds{{"read", seconds_read}};

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <Eigen/Core>
 
 #include "zipit/error.hpp"
 
@@ -32,11 +33,24 @@ inline std::pair<double, double> parse_bed(const std::string& text) {
   throw zipit::Error("--bed '" + text + "' is not a bed size; write it as WIDTHxHEIGHT in mm, e.g. 600x400");
 }
 
+// "z", "-y", ... -> that unit axis: the model's up direction in the preview.
+inline Eigen::Vector3d parse_up(const std::string& text) {
+  const bool minus = !text.empty() && text[0] == '-';
+  const std::string axis = minus ? text.substr(1) : text;
+  Eigen::Vector3d up = Eigen::Vector3d::Zero();
+  if (axis == "x") up.x() = 1;
+  else if (axis == "y") up.y() = 1;
+  else if (axis == "z") up.z() = 1;
+  else throw zipit::Error("--up '" + text + "' is not an axis; give x, y or z, or -x, -y, -z for upside down");
+  return minus ? Eigen::Vector3d(-up) : up;
+}
+
 /// `zipit make`.
 struct MakeArgs {
   std::string mesh, labels, solver = "newton", out = "zipit-out", bed = "600x400", stop_after;
   int auto_k = 0;
   double size = 500, width = 0, seam_allowance = 0;
+  std::string up = "z"; // the model's up axis, for the preview
   bool width_given = false; // --width was on the command line (0 then is an error, not "pick one")
   std::vector<int> order;
   std::vector<double> windings, passing;
@@ -106,6 +120,7 @@ inline void add_options(CLI::App& app, Options& o) {
   o.make_cmd->add_option("--bed", o.make_args.bed, "laser bed WIDTHxHEIGHT in mm (default 600x400)");
   o.make_cmd->add_option("--seam-allowance", o.make_args.seam_allowance, "mm added around every outline (default 0)");
   o.make_cmd->add_option("--solver", o.make_args.solver, "newton (default) or slim")->check(CLI::IsMember({"newton", "slim"}));
+  o.make_cmd->add_option("--up", o.make_args.up, "the model's up axis in preview.svg: x, y, z (default), -x, -y, -z");
   o.make_cmd->add_option("--stop-after", o.make_args.stop_after, "spiral: write only the curve (spiral.obj, spiral.svg)");
   o.make_cmd->add_option("--out", o.make_args.out, "output folder (default zipit-out)");
   o.make_cmd->add_flag("--quiet", o.make_args.quiet, "no progress display and no summary");
