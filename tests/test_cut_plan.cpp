@@ -13,12 +13,18 @@
 #include "test_support.hpp"
 #include "zipit/cut_plan.hpp"
 #include "zipit/error.hpp"
+#include "dxf_reader.hpp"
 
 using namespace zipit;
 using Eigen::Vector2d;
 using zipit::test::count;
 
 namespace {
+
+using zipit::test::dxf::Entity;
+using zipit::test::dxf::Groups;
+using zipit::test::dxf::read_entities;
+using zipit::test::dxf::read_groups;
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Polygon = CGAL::Polygon_2<K>;
@@ -91,57 +97,6 @@ bool parses_as_xml(const std::filesystem::path& file) {
   return std::system(cmd.c_str()) == 0;
 }
 
-// ---- a small DXF reader: (code, value) pairs and the entities of the ENTITIES section ------
-
-using Groups = std::vector<std::pair<int, std::string>>;
-
-Groups read_groups(const std::string& dxf) {
-  std::istringstream in(dxf);
-  Groups groups;
-  std::string code, value;
-  while (std::getline(in, code) && std::getline(in, value)) groups.emplace_back(std::stoi(code), value);
-  return groups;
-}
-
-struct Entity {
-  std::string type;
-  std::multimap<int, std::string> tags;
-  std::vector<Vector2d> vertices; // a POLYLINE's VERTEX list
-  std::string value(int code) const {
-    auto it = tags.find(code);
-    return it == tags.end() ? "" : it->second;
-  }
-  double number(int code) const { return std::stod(value(code)); }
-};
-
-std::vector<Entity> read_entities(const Groups& g) {
-  std::vector<Entity> out;
-  std::size_t i = 0;
-  while (i + 1 < g.size() && !(g[i].first == 2 && g[i].second == "ENTITIES")) ++i;
-  REQUIRE(i + 1 < g.size());
-  ++i;
-  Entity* polyline = nullptr;
-  while (i < g.size() && !(g[i].first == 0 && g[i].second == "ENDSEC")) {
-    REQUIRE(g[i].first == 0);
-    Entity e;
-    e.type = g[i].second;
-    for (++i; i < g.size() && g[i].first != 0; ++i) e.tags.emplace(g[i].first, g[i].second);
-    if (e.type == "VERTEX") {
-      REQUIRE(polyline != nullptr);
-      REQUIRE(e.value(8) == polyline->value(8));
-      polyline->vertices.emplace_back(e.number(10), e.number(20));
-    } else if (e.type == "SEQEND") {
-      REQUIRE(polyline != nullptr);
-      polyline = nullptr;
-    } else {
-      REQUIRE(polyline == nullptr); // every POLYLINE ends with SEQEND before the next entity
-      out.push_back(e);
-      if (e.type == "POLYLINE") polyline = &out.back();
-    }
-  }
-  REQUIRE(polyline == nullptr);
-  return out;
-}
 
 // ---- polygons ------------------------------------------------------------------------------
 
