@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <set>
 #include <stdexcept>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
@@ -70,6 +71,63 @@ std::vector<std::array<int, 3>> cdt_polygon(const std::vector<Eigen::Vector2d>& 
   }
   if (int(out.size()) != k - 2) return {};
   return out;
+}
+
+// A fill polygon whose vertices lie in two neighbouring cylinders, laid out in one flat chart
+// and triangulated by the CDT: walking the polygon, steps inside a cylinder are uv differences
+// (x unwrapped by the period); a step into the other cylinder passes through the shared point
+// nearest to it, where the chart turns by pi (the Int constraints make the two domains' copies
+// of an interface differ by exactly that). Empty when the polygon touches more or other
+// cylinders, the walk does not close (around a junction's cone point it cannot) or the chart
+// polygon is not simple.
+std::vector<std::array<int, 3>> cdt_across_interface(const RibbonBoundary& b, const std::vector<RibbonVertex>& vertices,
+                                                     const std::vector<std::size_t>& poly) {
+  if (b.shared_points.empty() || b.periods.empty()) return {};
+  const int c0 = vertices[poly[0]].cylinder;
+  int c1 = -1;
+  for (std::size_t i : poly) {
+    const int c = vertices[i].cylinder;
+    if (c < 0 || std::size_t(c) >= b.periods.size()) return {};
+    if (c != c0) {
+      if (c1 >= 0 && c != c1) return {};
+      c1 = c;
+    }
+  }
+  if (c1 < 0) return {};
+  std::vector<const RibbonBoundary::SharedPoint*> shared;
+  for (const auto& sp : b.shared_points) {
+    if ((sp.cylinder_a == c0 && sp.cylinder_b == c1) || (sp.cylinder_a == c1 && sp.cylinder_b == c0)) shared.push_back(&sp);
+  }
+  if (shared.empty()) return {};
+  auto unwrap = [&](Eigen::Vector2d d, int c) {
+    const double l = b.periods[std::size_t(c)];
+    d.x() -= l * std::round(d.x() / l);
+    return d;
+  };
+  std::vector<Eigen::Vector2d> flat{vertices[poly[0]].uv};
+  double sign = 1; // the chart is c0's domain; c1's is turned by pi in it
+  for (std::size_t k = 1; k <= poly.size(); ++k) {
+    const RibbonVertex& from = vertices[poly[k - 1]];
+    const RibbonVertex& to = vertices[poly[k % poly.size()]];
+    if (from.cylinder == to.cylinder) {
+      flat.push_back(flat.back() + sign * unwrap(to.uv - from.uv, to.cylinder));
+      continue;
+    }
+    const Eigen::Vector3d middle = 0.5 * (from.position + to.position);
+    const RibbonBoundary::SharedPoint* via = shared.front();
+    for (const auto* sp : shared) {
+      if ((sp->position - middle).squaredNorm() < (via->position - middle).squaredNorm()) via = sp;
+    }
+    const bool a_is_from = via->cylinder_a == from.cylinder;
+    const Eigen::Vector2d via_from = a_is_from ? via->uv_a : via->uv_b, via_to = a_is_from ? via->uv_b : via->uv_a;
+    const Eigen::Vector2d at_via = flat.back() + sign * unwrap(via_from - from.uv, from.cylinder);
+    sign = -sign;
+    flat.push_back(at_via + sign * unwrap(to.uv - via_to, to.cylinder));
+  }
+  const double scale = std::max(b.periods[std::size_t(c0)], b.periods[std::size_t(c1)]);
+  if (sign != 1 || (flat.back() - flat.front()).norm() > 1e-6 * scale) return {};
+  flat.pop_back();
+  return cdt_polygon(flat);
 }
 
 // A polygon's triangulation without new vertices: CGAL's 3D hole filling (minimal area; no
@@ -238,6 +296,10 @@ Ribbon triangulate_ribbon(const RibbonBoundary& b, const Mesh* surface) {
         flat.pop_back();
         tris = cdt_polygon(flat);
       }
+      if (!tris.empty()) ++rb.fill_regions_uv;
+    }
+    if (tris.empty() && !one_chart) {
+      tris = cdt_across_interface(b, rb.vertices, poly);
       if (!tris.empty()) ++rb.fill_regions_uv;
     }
     if (tris.empty()) {
@@ -462,6 +524,32 @@ RibbonBoundary ribbon_boundary(const Decomposition& d, const Parameterization& p
     b.rulings.push_back({a, c});
   }
   add_interface_rulings(d, param, s, left_at, right_at, b);
+
+  // Points on two cylinders' far loops: their uv in both domains.
+  std::vector<std::map<std::size_t, Vertex>> far_by_surface(d.cylinders.size());
+  for (std::size_t c = 0; c < d.cylinders.size(); ++c) {
+    const CutCylinder& cut = d.cylinders[c].cut;
+    for (Vertex v : cut.far_loop) {
+      if (cut.surface_vertex[v.idx()] != Vertex()) far_by_surface[c].emplace(cut.surface_vertex[v.idx()].idx(), v);
+    }
+  }
+  std::set<std::pair<std::size_t, std::size_t>> pairs; // two cylinders may share several arcs
+  for (const Interface& arc : d.interfaces) {
+    pairs.insert(std::minmax(std::size_t(arc.cylinder_a), std::size_t(arc.cylinder_b)));
+  }
+  for (const auto& [A, B] : pairs) {
+    for (const auto& [surface, va] : far_by_surface[A]) {
+      const auto it = far_by_surface[B].find(surface);
+      if (it == far_by_surface[B].end()) continue;
+      RibbonBoundary::SharedPoint sp;
+      sp.cylinder_a = int(A);
+      sp.cylinder_b = int(B);
+      sp.uv_a = param.cylinders[A].uv[va.idx()];
+      sp.uv_b = param.cylinders[B].uv[it->second.idx()];
+      sp.position = vec(d.cylinders[A].cut.mesh.point(va));
+      b.shared_points.push_back(sp);
+    }
+  }
   return b;
 }
 

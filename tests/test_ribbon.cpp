@@ -224,6 +224,10 @@ TEST_CASE("ribbon: the T's ribbon is developable, unfolds exactly and fits the b
   const Pipeline p = run(std::move(t.mesh), t.labels, so);
   check_ribbon(p.ribbon);
   CHECK(p.ribbon.fill_regions >= 3);
+  // Fills inside one cylinder or across one interface are CDTs in a flat uv chart; only those
+  // around the T's two junctions (cone points: no flat chart) are filled in 3D.
+  INFO(p.ribbon.fill_regions << " fills, " << p.ribbon.fill_regions_uv << " in uv");
+  CHECK(p.ribbon.fill_regions - p.ribbon.fill_regions_uv <= 2);
   for (double bed : {600.0, 250.0}) {
     UnfoldOptions uo;
     uo.bed_width = bed;

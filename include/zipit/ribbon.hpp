@@ -51,6 +51,15 @@ struct RibbonBoundary {
   std::vector<std::array<std::size_t, 2>> rulings;
   /// Per cylinder its period l (the uv domain repeats every l in x); empty without uv charts.
   std::vector<double> periods;
+  /// Points shared by two cylinders' domains (their interfaces), with both uv: across an
+  /// interface one domain continues the other turned by pi (the Int constraints), so a fill that
+  /// spans two cylinders is triangulated in one flat chart. Empty: such fills are filled in 3D.
+  struct SharedPoint {
+    int cylinder_a = -1, cylinder_b = -1;
+    Eigen::Vector2d uv_a, uv_b;
+    Eigen::Vector3d position;
+  };
+  std::vector<SharedPoint> shared_points;
 };
 
 /// A developable triangle mesh whose vertices are exactly the boundary cycle.
