@@ -9,6 +9,7 @@
 #include <string>
 
 #include <Eigen/SparseCholesky>
+#include <Eigen/SparseLU>
 #ifdef ZIPIT_HAVE_CHOLMOD
 #include <dlfcn.h>
 
@@ -43,9 +44,14 @@ std::vector<double> arc_fractions(const Mesh& m, const std::vector<Vertex>& path
   return s;
 }
 
-// Uniform Tutte embedding of one cut cylinder onto the rectangle [0, l] x [0, h] with the seam
-// periodic: the two copies of an inner seam vertex share one unknown, offset by (l, 0).
-void tutte_cylinder(const Cylinder& c, double l, double h, bool uniform_far, Eigen::Ref<Eigen::VectorXd> X) {
+enum class TutteWeights { uniform, mean_value };
+
+// Tutte embedding of one cut cylinder onto the rectangle [0, l] x [0, h] with the seam
+// periodic: the two copies of an inner seam vertex share one unknown, offset by (l, 0). Any
+// positive weights give an embedding (Tutte, Floater): uniform ones, or Floater's mean value
+// weights, which follow the mesh's geometry.
+void tutte_cylinder(const Cylinder& c, double l, double h, bool uniform_far, TutteWeights weights,
+                    Eigen::Ref<Eigen::VectorXd> X) {
   const Mesh& m = c.cut.mesh;
   const std::size_t nv = m.number_of_vertices();
   std::vector<Eigen::Vector2d> fixed(nv);
@@ -77,18 +83,33 @@ void tutte_cylinder(const Cylinder& c, double l, double h, bool uniform_far, Eig
   }
   std::vector<Eigen::Triplet<double>> triplets;
   Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(unknowns, 2);
+  const bool mvc = weights == TutteWeights::mean_value;
   for (Vertex v : m.vertices()) {
     if (is_fixed[v.idx()]) continue;
     const Eigen::Index row = rep[v.idx()];
-    for (Vertex w : CGAL::vertices_around_target(m.halfedge(v), m)) {
+    for (Halfedge h : CGAL::halfedges_around_target(m.halfedge(v), m)) {
+      const Vertex w = m.source(h);
+      double weight = 1;
+      if (mvc) {
+        // (tan(a/2) + tan(b/2)) / |vw|, a and b the angles at v beside the edge.
+        auto angle_at_v = [&](Vertex other) {
+          const auto p = m.point(v), q = m.point(w), r = m.point(other);
+          const Eigen::Vector3d e1(q.x() - p.x(), q.y() - p.y(), q.z() - p.z()), e2(r.x() - p.x(), r.y() - p.y(), r.z() - p.z());
+          return std::atan2(e1.cross(e2).norm(), e1.dot(e2));
+        };
+        double t = 0;
+        if (!m.is_border(h)) t += std::tan(0.5 * angle_at_v(m.target(m.next(h))));
+        if (!m.is_border(m.opposite(h))) t += std::tan(0.5 * angle_at_v(m.source(m.prev(m.opposite(h)))));
+        weight = t / distance(m, v, w);
+      }
       // (X_w + shift_w) - (X_v + shift_v) summed to zero.
-      triplets.emplace_back(row, row, 1.0); // the negated (positive definite) Laplacian
-      rhs(row, 0) -= shift[v.idx()];
+      triplets.emplace_back(row, row, weight); // the negated (positive definite) Laplacian
+      rhs(row, 0) -= weight * shift[v.idx()];
       if (is_fixed[w.idx()]) {
-        rhs.row(row) += fixed[w.idx()].transpose();
+        rhs.row(row) += weight * fixed[w.idx()].transpose();
       } else {
-        triplets.emplace_back(row, rep[w.idx()], -1.0);
-        rhs(row, 0) += shift[w.idx()];
+        triplets.emplace_back(row, rep[w.idx()], -weight);
+        rhs(row, 0) += weight * shift[w.idx()];
       }
     }
   }
@@ -96,9 +117,15 @@ void tutte_cylinder(const Cylinder& c, double l, double h, bool uniform_far, Eig
   if (unknowns > 0) {
     Eigen::SparseMatrix<double> A(unknowns, unknowns);
     A.setFromTriplets(triplets.begin(), triplets.end());
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(A); // symmetric: seam edges count on both sides
-    if (ldlt.info() != Eigen::Success) throw std::runtime_error("parameterization: Tutte system is singular");
-    sol = ldlt.solve(rhs);
+    if (mvc) { // mean value weights are not symmetric
+      Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(A);
+      if (lu.info() != Eigen::Success) throw std::runtime_error("parameterization: Tutte system is singular");
+      sol = lu.solve(rhs);
+    } else {
+      Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(A); // symmetric: seam edges count on both sides
+      if (ldlt.info() != Eigen::Success) throw std::runtime_error("parameterization: Tutte system is singular");
+      sol = ldlt.solve(rhs);
+    }
   }
   for (Vertex v : m.vertices()) {
     Eigen::Vector2d p = is_fixed[v.idx()] ? fixed[v.idx()]
@@ -316,6 +343,16 @@ private:
 
 } // namespace
 
+namespace {
+
+// The normalized energy of X at its best uniform scale: min over s of s^2 a + s^-2 b is 2 sqrt(ab).
+double scaled_energy(const RestTriangles& rest, const Eigen::VectorXd& X) {
+  const auto [a, b] = scale_terms(rest, X);
+  return std::isfinite(b) ? 2 * std::sqrt(a * b) / rest.total_area : std::numeric_limits<double>::infinity();
+}
+
+} // namespace
+
 Eigen::VectorXd initial_parameterization(const Decomposition& d, const UvLayout& layout) {
   // One edge length for every transition loop, so both copies of an interface edge match.
   double transition_length = 0;
@@ -334,7 +371,26 @@ Eigen::VectorXd initial_parameterization(const Decomposition& d, const UvLayout&
                                 : 0.5 * (c.open_loop.length + c.far_loop.length);
     const Eigen::Index begin = 2 * Eigen::Index(layout.offset[c.label]);
     const Eigen::Index size = 2 * Eigen::Index(c.cut.mesh.number_of_vertices());
-    tutte_cylinder(c, l, c.seam_length, transition, X.segment(begin, size));
+    auto start = X.segment(begin, size);
+    tutte_cylinder(c, l, c.seam_length, transition, TutteWeights::uniform, start);
+    // The uniform start is nearly isometric on regular meshes; where it is not (the T's
+    // junctions squeeze it: energy 58 at 33k faces, 726 at 310k, growing with the resolution),
+    // the mean value one often is far better (T: 6.3 at 33k), and Newton's first steps are no
+    // longer held back by nearly flipped triangles. Both are embeddings in exact arithmetic; the
+    // one with the lower energy (each at its best uniform scale) is kept. Where the uniform one
+    // came out squeezed flat (round-off), a mean value start is only taken if it is sane: one
+    // that is merely not flipped there (energy 1e11 on a long one-quad strip) cannot be repaired
+    // by Newton, and the squeezed-start error tells the user what to fix.
+    RestTriangles rest;
+    append_rest_triangles(c.cut.mesh, 0, rest);
+    const double uniform_energy = scaled_energy(rest, start);
+    if (uniform_energy > 4.4) {
+      Eigen::VectorXd alternative(size);
+      tutte_cylinder(c, l, c.seam_length, transition, TutteWeights::mean_value, alternative);
+      const double energy = scaled_energy(rest, alternative);
+      const bool sane = flipped_triangles(rest, start) == 0 || energy < 1e6;
+      if (flipped_triangles(rest, alternative) == 0 && energy < uniform_energy && sane) start = alternative;
+    }
   }
   // The uniform scale s minimizing s^2 a + s^-2 b: s^4 = b / a. Left unscaled when a triangle
   // came out degenerate (b infinite), so the caller can still tell which ones.

@@ -128,6 +128,24 @@ TEST_CASE("parameterization: a developable tube unrolls to an isometry", "[param
   }
 }
 
+TEST_CASE("parameterization: the T's start stays near-isometric as the mesh is refined", "[param]") {
+  // The uniform Tutte start is squeezed near the junctions, more so the finer the mesh (energy
+  // 21.5 at resolution 10, 58 at 28): the mean value start, taken where it is better, is not.
+  for (int resolution : {10, 28}) {
+    INFO("resolution " << resolution);
+    TShapeOptions to;
+    to.resolution = resolution;
+    const TShape tee = make_t_shape(to);
+    const Decomposition dt = decompose(tee.mesh, tee.labels);
+    const UvLayout layout = uv_layout(dt);
+    RestTriangles rest;
+    for (const Cylinder& c : dt.cylinders) append_rest_triangles(c.cut.mesh, Eigen::Index(layout.offset[c.label]), rest);
+    const Eigen::VectorXd X = initial_parameterization(dt, layout);
+    CHECK(flipped_triangles(rest, X) == 0);
+    CHECK(symmetric_dirichlet_energy(rest, X) < 8);
+  }
+}
+
 TEST_CASE("parameterization: the T is seamless, straight and flip-free at every iteration", "[param]") {
   for (ParamSolver solver : {ParamSolver::newton, ParamSolver::slim}) {
     ParamOptions options;
