@@ -825,6 +825,30 @@ TEST_CASE("cli make: --seam-allowance outlines stay on their sheet and clear of 
 // CGAL's triangulate_hole_polyline with its default 3D Delaunay search space is not - the same
 // 197-vertex polygon gave different triangulations from one call to the next - which made this
 // fail in about half the runs before the fill moved to a CDT in the uv domain.)
+TEST_CASE("cli make: a torus (genus 1) opened by its labels file gives every output", "[cli][make]") {
+  const test::ScratchDir dir;
+  const fs::path out = dir / "out";
+  const Run run = test::zipit_cli("make " + quoted(project_data("torus.off")) + " --labels " +
+                                      quoted(project_data("torus.labels")) + " --quiet --out " + quoted(out),
+                                  dir);
+  INFO(run.err);
+  REQUIRE(run.exit_code == 0);
+  const json report = read_json(out / "report.json");
+  CHECK(report["input"]["genus"] == 1);
+  const int sheets = report["unfold"]["sheets"].get<int>();
+  CHECK(sheets >= 1);
+  std::set<std::string> expected{"ribbon.obj", "flat.obj", "preview.svg", "spiral.svg", "spiral.obj", "report.json"};
+  for (int k = 1; k <= sheets; ++k) {
+    const std::string n = (k < 10 ? "0" : "") + std::to_string(k);
+    expected.insert("sheet-" + n + ".svg");
+    expected.insert("sheet-" + n + ".dxf");
+  }
+  CHECK(entries(out) == expected);
+  CHECK(report["ribbon"]["interior_vertices"] == 0);
+  CHECK(report["zipper"]["side_mismatch_mm"].get<double>() < 1e-6);
+  CHECK(report["unfold"]["max_edge_error_mm"].get<double>() < 1e-6);
+}
+
 TEST_CASE("cli make: --up turns the preview's 3D view and nothing else", "[cli][make]") {
   const MakeRun& z = good_run();
   const MakeRun& y = good_run("--up y");
