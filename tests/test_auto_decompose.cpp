@@ -12,12 +12,9 @@ using Catch::Matchers::Contains;
 
 TEST_CASE("auto_decompose: CGAL meshes always validate for k = 2..8", "[auto_decompose][cgal][slow]") {
   for (const char* name : {"bunny00", "cow", "homer", "mushroom"}) {
-    const auto file = test::cgal_mesh(name);
-    if (file.empty()) {
-      WARN("skipped: " << name << ".off not found in " << test::cgal_mesh_dir());
-      continue;
-    }
-    const Mesh mesh = read_mesh(file).mesh;
+    const std::optional<Mesh> found = test::cgal_test_mesh(name);
+    if (!found) continue;
+    const Mesh& mesh = *found;
     for (int k = 2; k <= 8; ++k) {
       INFO(name << ", k = " << k);
       const AutoDecomposition a = auto_decompose(mesh, k);

@@ -36,6 +36,7 @@ using zipit::test::check_one_line_error;
 using zipit::test::entries;
 using zipit::test::project_data;
 using zipit::test::quoted;
+using zipit::test::svg_group;
 using zipit::test::Run;
 using zipit::test::t_shape_args;
 using Catch::Matchers::Contains;
@@ -148,18 +149,6 @@ json without_timings(const json& value) {
 
 // ---- sheet SVGs -----------------------------------------------------------------------------
 
-// The text of the element <g id="ID" ...> ... </g> (nested groups allowed).
-std::string svg_group(const std::string& svg, const std::string& id) {
-  const std::size_t start = svg.find("<g id=\"" + id + "\"");
-  REQUIRE(start != std::string::npos);
-  int depth = 0;
-  for (std::size_t at = start; at < svg.size(); ++at) {
-    if (svg.compare(at, 2, "<g") == 0) ++depth;
-    if (svg.compare(at, 4, "</g>") == 0 && --depth == 0) return svg.substr(start, at + 4 - start);
-  }
-  FAIL("group " << id << " is not closed");
-  return {};
-}
 
 // Contents of the <text> elements, in document order.
 std::vector<std::string> svg_texts(const std::string& fragment) {

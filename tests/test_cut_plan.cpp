@@ -21,6 +21,10 @@ using zipit::test::count;
 
 namespace {
 
+using zipit::test::parses_as_xml;
+using zipit::test::python_with;
+using zipit::test::svg_group;
+
 using zipit::test::dxf::Entity;
 using zipit::test::dxf::Groups;
 using zipit::test::dxf::read_entities;
@@ -62,40 +66,6 @@ std::string dxf_of(const PlanSheet& s) {
   return out.str();
 }
 
-// The text of the element <g id="ID" ...> ... </g> (no nested groups of the same depth needed:
-// the end is the matching </g>).
-std::string group(const std::string& svg, const std::string& id) {
-  const std::size_t start = svg.find("<g id=\"" + id + "\"");
-  REQUIRE(start != std::string::npos);
-  int depth = 0;
-  for (std::size_t at = start; at < svg.size(); ++at) {
-    if (svg.compare(at, 2, "<g") == 0) ++depth;
-    if (svg.compare(at, 4, "</g>") == 0 && --depth == 0) return svg.substr(start, at + 4 - start);
-  }
-  FAIL("group " << id << " is not closed");
-  return {};
-}
-
-// The first Python 3 that can import `module` ("" if none): the pyenv one on PATH or Debian's,
-// where apt-installed modules such as ezdxf live.
-std::string python_with(const std::string& module) {
-  for (const std::string py : {"python3", "/usr/bin/python3"}) {
-    if (std::system((py + " -c 'import " + module + "' >/dev/null 2>&1").c_str()) == 0) return py;
-  }
-  return "";
-}
-
-// Whether Python's XML parser accepts the file; skips (true with a warning) without Python.
-bool parses_as_xml(const std::filesystem::path& file) {
-  const std::string py = python_with("xml.dom.minidom");
-  if (py.empty()) {
-    WARN("python3 not found: XML well-formedness not checked");
-    return true;
-  }
-  const std::string cmd = py + " -c 'import xml.dom.minidom,sys; xml.dom.minidom.parse(sys.argv[1])' '" +
-                          file.string() + "'";
-  return std::system(cmd.c_str()) == 0;
-}
 
 
 // ---- polygons ------------------------------------------------------------------------------
@@ -189,7 +159,7 @@ TEST_CASE("cut_plan: sheet SVG has one path per outline and mark, in red and blu
   for (int extra = 0; extra < 3; ++extra) {
     s.cut.push_back(rectangle(400 + 50 * extra, 300, 440 + 50 * extra, 340));
     const std::string svg = svg_of(s);
-    const std::string cut = group(svg, "cut"), mark = group(svg, "mark");
+    const std::string cut = svg_group(svg, "cut"), mark = svg_group(svg, "mark");
     CHECK(count(cut, "<path") == s.cut.size());
     CHECK(count(cut, "<polyline") == 0);
     CHECK(count(cut, " Z\"") == s.cut.size()); // every outline is closed
@@ -210,13 +180,13 @@ TEST_CASE("cut_plan: sheet SVG flips y so the sheet's bottom edge is at the bott
   s.width_mm = 600;
   s.height_mm = 400;
   s.cut.push_back(closed_path({{0, 0}, {10, 0}, {10, 400}}));
-  const std::string cut = group(svg_of(s), "cut");
+  const std::string cut = svg_group(svg_of(s), "cut");
   // (0, 0) is the lower-left corner: SVG (0, 400). (10, 400) is on the top edge: SVG y 0.
   CHECK(cut.find("d=\"M0 400 L10 400 10 0 Z\"") != std::string::npos);
 }
 
 TEST_CASE("cut_plan: sheet SVG labels are centred, sized in mm, rotated and escaped", "[cut_plan]") {
-  const std::string mark = group(svg_of(sample_sheet()), "mark");
+  const std::string mark = svg_group(svg_of(sample_sheet()), "mark");
   // Capitals 5 mm tall: font-size 5 / 0.72; baseline half a capital below the centre.
   CHECK(mark.find("<text transform=\"translate(50 375)\" y=\"2.5\" font-size=\"6.944\">12</text>") !=
         std::string::npos);
@@ -242,7 +212,7 @@ TEST_CASE("cut_plan: sheet SVG is well-formed XML and deterministic", "[cut_plan
 TEST_CASE("cut_plan: coordinates are rounded to 0.001 mm without -0", "[cut_plan]") {
   PlanSheet s;
   s.cut.push_back(closed_path({{-0.0001, 399.9996}, {1.23456, 0.5}, {2, 3}}));
-  const std::string cut = group(svg_of(s), "cut");
+  const std::string cut = svg_group(svg_of(s), "cut");
   CHECK(cut.find("d=\"M0 0 L1.235 399.5 2 397 Z\"") != std::string::npos);
 }
 

@@ -161,12 +161,9 @@ TEST_CASE("decomposition: each invalid region is refused with what to do", "[dec
 }
 
 TEST_CASE("decomposition: knot (genus 1) decomposes with a labels file that cuts it open", "[decomposition][cgal]") {
-  const auto file = test::cgal_mesh("knot");
-  if (file.empty()) {
-    WARN("skipped: knot.off not found in " << test::cgal_mesh_dir());
-    return;
-  }
-  const Mesh knot = read_mesh(file).mesh;
+  const std::optional<Mesh> found = test::cgal_test_mesh("knot");
+  if (!found) return;
+  const Mesh& knot = *found;
   // Remove a growing geodesic ball (edge-path distance) around vertex 0 until it wraps around
   // the knot's tube; what is left is one tube with two open ends.
   std::vector<double> dist(knot.number_of_vertices(), HUGE_VAL);

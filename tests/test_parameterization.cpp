@@ -221,12 +221,9 @@ TEST_CASE("parameterization: a band-shaped cell split by auto_decompose starts f
 }
 
 TEST_CASE("parameterization: homer in six cylinders starts and ends flip-free", "[param][cgal]") {
-  const auto file = test::cgal_mesh("homer");
-  if (file.empty()) {
-    WARN("skipped: homer.off not found in " << test::cgal_mesh_dir());
-    return;
-  }
-  const Mesh mesh = read_mesh(file).mesh;
+  const std::optional<Mesh> homer = test::cgal_test_mesh("homer");
+  if (!homer) return;
+  const Mesh& mesh = *homer;
   const AutoDecomposition a = auto_decompose(mesh, 6);
   CHECK(start_flips(a.decomposition) == 0);
   const Parameterization p = parameterize(mesh, a.decomposition);
@@ -238,12 +235,9 @@ TEST_CASE("parameterization: homer in six cylinders starts and ends flip-free", 
 
 TEST_CASE("parameterization: auto-decomposed CGAL meshes start and end flip-free for k = 2..8", "[param][cgal][slow]") {
   for (const char* name : {"homer", "cow", "mushroom"}) {
-    const auto file = test::cgal_mesh(name);
-    if (file.empty()) {
-      WARN("skipped: " << name << ".off not found in " << test::cgal_mesh_dir());
-      continue;
-    }
-    const Mesh mesh = read_mesh(file).mesh;
+    const std::optional<Mesh> found = test::cgal_test_mesh(name);
+    if (!found) continue;
+    const Mesh& mesh = *found;
     for (int k = 2; k <= 8; ++k) {
       INFO(name << ", k = " << k);
       const AutoDecomposition a = auto_decompose(mesh, k);

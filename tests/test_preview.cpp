@@ -71,12 +71,6 @@ std::vector<std::string> polygon_fills(const std::string& svg) {
 
 int channel(const std::string& hex, int i) { return std::stoi(hex.substr(1 + 2 * i, 2), nullptr, 16); }
 
-std::string python_with_xml() {
-  for (const std::string py : {"python3", "/usr/bin/python3"}) {
-    if (std::system((py + " -c 'import xml.dom.minidom' >/dev/null 2>&1").c_str()) == 0) return py;
-  }
-  return "";
-}
 
 } // namespace
 
@@ -183,14 +177,7 @@ TEST_CASE("preview: the SVG is well-formed XML and deterministic", "[preview]") 
   const std::string a = zipit::test::read_text(dir / "a.svg");
   CHECK(a == zipit::test::read_text(dir / "b.svg"));
   CHECK(a == preview_of(in));
-  const std::string py = python_with_xml();
-  if (py.empty()) {
-    WARN("python3 not found: XML well-formedness not checked");
-  } else {
-    const std::string cmd = py + " -c 'import xml.dom.minidom,sys; xml.dom.minidom.parse(sys.argv[1])' '" +
-                            (dir / "a.svg").string() + "'";
-    CHECK(std::system(cmd.c_str()) == 0);
-  }
+  CHECK(zipit::test::parses_as_xml(dir / "a.svg"));
   CHECK_THROWS_AS(write_preview_svg(dir / "missing" / "p.svg", in), zipit::Error);
 }
 

@@ -1,12 +1,18 @@
 #pragma once
-// Helpers for the tests: scratch folders, small files, and the cached CGAL meshes.
+// Helpers for the tests: scratch folders, small files, the cached CGAL meshes, SVG groups and
+// the Python used to check XML.
+#include <catch2/catch.hpp>
+
 #include <cstdlib>
+#include <optional>
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <string>
 #include <vector>
 #include <iterator>
+
+#include "zipit/mesh_io.hpp"
 
 namespace zipit::test {
 
@@ -49,6 +55,50 @@ inline fs::path cgal_mesh_dir() {
 inline fs::path cgal_mesh(const std::string& name) {
   fs::path p = cgal_mesh_dir() / (name + ".off");
   return fs::exists(p) ? p : fs::path();
+}
+
+/// The cached CGAL mesh `name`, or nothing, with a warning that the test skips it.
+inline std::optional<Mesh> cgal_test_mesh(const std::string& name) {
+  const fs::path file = cgal_mesh(name);
+  if (file.empty()) {
+    WARN("skipped: " << name << ".off not found in " << cgal_mesh_dir() << " (run scripts/fetch-test-data.sh)");
+    return std::nullopt;
+  }
+  return read_mesh(file).mesh;
+}
+
+/// The text of the element <g id="ID" ...> ... </g>, nested groups included.
+inline std::string svg_group(const std::string& svg, const std::string& id) {
+  const std::size_t start = svg.find("<g id=\"" + id + "\"");
+  REQUIRE(start != std::string::npos);
+  int depth = 0;
+  for (std::size_t at = start; at < svg.size(); ++at) {
+    if (svg.compare(at, 2, "<g") == 0) ++depth;
+    if (svg.compare(at, 4, "</g>") == 0 && --depth == 0) return svg.substr(start, at + 4 - start);
+  }
+  FAIL("group " << id << " is not closed");
+  return {};
+}
+
+/// The first Python 3 that can import `module` ("" if none): the pyenv one on PATH or Debian's,
+/// where apt-installed modules such as ezdxf live.
+inline std::string python_with(const std::string& module) {
+  for (const std::string py : {"python3", "/usr/bin/python3"}) {
+    if (std::system((py + " -c 'import " + module + "' >/dev/null 2>&1").c_str()) == 0) return py;
+  }
+  return "";
+}
+
+/// Whether Python's XML parser accepts the file; true with a warning when there is no Python.
+inline bool parses_as_xml(const fs::path& file) {
+  const std::string py = python_with("xml.dom.minidom");
+  if (py.empty()) {
+    WARN("python3 not found: XML well-formedness not checked");
+    return true;
+  }
+  const std::string cmd = py + " -c 'import xml.dom.minidom,sys; xml.dom.minidom.parse(sys.argv[1])' '" +
+                          file.string() + "'";
+  return std::system(cmd.c_str()) == 0;
 }
 
 /// The whole file as a string.
