@@ -152,6 +152,12 @@ std::pair<double, double> scale_terms(const RestTriangles& rest, const Eigen::Ve
   return {a, b};
 }
 
+// The normalized energy of X at its best uniform scale: min over s of s^2 a + s^-2 b is 2 sqrt(ab).
+double scaled_energy(const RestTriangles& rest, const Eigen::VectorXd& X) {
+  const auto [a, b] = scale_terms(rest, X);
+  return std::isfinite(b) ? 2 * std::sqrt(a * b) / rest.total_area : std::numeric_limits<double>::infinity();
+}
+
 // The reduced Hessian N^T H N (lower triangle) with a fixed pattern and a precomputed map from
 // each triangle's local 6x6 entries to its values, so every iteration only adds numbers.
 class ReducedAssembler {
@@ -343,16 +349,6 @@ private:
 
 } // namespace
 
-namespace {
-
-// The normalized energy of X at its best uniform scale: min over s of s^2 a + s^-2 b is 2 sqrt(ab).
-double scaled_energy(const RestTriangles& rest, const Eigen::VectorXd& X) {
-  const auto [a, b] = scale_terms(rest, X);
-  return std::isfinite(b) ? 2 * std::sqrt(a * b) / rest.total_area : std::numeric_limits<double>::infinity();
-}
-
-} // namespace
-
 Eigen::VectorXd initial_parameterization(const Decomposition& d, const UvLayout& layout) {
   // One edge length for every transition loop, so both copies of an interface edge match.
   double transition_length = 0;
@@ -365,6 +361,7 @@ Eigen::VectorXd initial_parameterization(const Decomposition& d, const UvLayout&
   }
   const double delta = transition_edges ? transition_length / double(transition_edges) : 0.0;
   Eigen::VectorXd X(2 * Eigen::Index(layout.vertex_count()));
+  RestTriangles all; // every cylinder's triangles, indexed like X
   for (const Cylinder& c : d.cylinders) {
     const bool transition = c.far_loop.kind == LoopKind::transition;
     const double l = transition ? delta * double(c.far_loop.halfedges.size())
@@ -381,7 +378,7 @@ Eigen::VectorXd initial_parameterization(const Decomposition& d, const UvLayout&
     // came out squeezed flat (round-off), a mean value start is only taken if it is sane: one
     // that is merely not flipped there (energy 1e11 on a long one-quad strip) cannot be repaired
     // by Newton, and the squeezed-start error tells the user what to fix.
-    RestTriangles rest;
+    RestTriangles rest; // this cylinder's, indexed like `start`
     append_rest_triangles(c.cut.mesh, 0, rest);
     const double uniform_energy = scaled_energy(rest, start);
     if (uniform_energy > 4.4) {
@@ -391,11 +388,17 @@ Eigen::VectorXd initial_parameterization(const Decomposition& d, const UvLayout&
       const bool sane = flipped_triangles(rest, start) == 0 || energy < 1e6;
       if (flipped_triangles(rest, alternative) == 0 && energy < uniform_energy && sane) start = alternative;
     }
+    for (auto& corner : rest.corners) {
+      for (Eigen::Index& v : corner) v += Eigen::Index(layout.offset[c.label]);
+    }
+    all.corners.insert(all.corners.end(), rest.corners.begin(), rest.corners.end());
+    all.inverse_edges.insert(all.inverse_edges.end(), rest.inverse_edges.begin(), rest.inverse_edges.end());
+    all.area.insert(all.area.end(), rest.area.begin(), rest.area.end());
+    all.total_area += rest.total_area;
   }
   // The uniform scale s minimizing s^2 a + s^-2 b: s^4 = b / a. Left unscaled when a triangle
   // came out degenerate (b infinite), so the caller can still tell which ones.
-  const RestTriangles rest = rest_of(d, layout);
-  const auto [a, b] = scale_terms(rest, X);
+  const auto [a, b] = scale_terms(all, X);
   if (std::isfinite(b)) X *= std::pow(b / a, 0.25);
   return X;
 }

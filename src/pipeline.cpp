@@ -96,9 +96,8 @@ PipelineResult run_pipeline(const Mesh& input, const PipelineOptions& o) {
 
   t = start("unfold");
   UnfoldOptions uo = o.unfold;
-  // Room for the seam allowance of both neighbours: offset_outline keeps within 2.31 times the
-  // allowance of the outline (its mitre limit).
-  uo.margin += 2 * 2.35 * o.plan.seam_allowance;
+  // Room for the seam allowance of both neighbours.
+  uo.margin += 2 * offset_outline_reach * o.plan.seam_allowance;
   r.layout = unfold(r.ribbon, uo);
   r.seconds["unfold"] = lap(t);
 

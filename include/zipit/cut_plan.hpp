@@ -114,4 +114,8 @@ void write_sheet_dxf(const std::filesystem::path& path, const PlanSheet& sheet);
 std::vector<PlanPath> offset_outline(const PlanPath& closed_outline, double distance_mm,
                                      double tolerance_mm = 0.01);
 
+/// How far offset_outline's result can reach from the outline, per unit of distance: 2.31
+/// (its mitre limit), rounded up. A layout leaves this much room for every grown outline.
+constexpr double offset_outline_reach = 2.35;
+
 } // namespace zipit

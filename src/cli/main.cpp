@@ -320,8 +320,9 @@ int run_make(const zipit::cli::MakeArgs& a) {
   preview_options.up = zipit::cli::parse_up(a.up);
   o.plan.seam_allowance = a.seam_allowance;
   if (!(a.size > 0) || !std::isfinite(a.size)) throw zipit::Error("--size must be a positive number of mm");
-  // 0 means "pick one" to the library, but a user who types --width 0 asked for no ribbon.
-  if (a.width_given ? !(a.width > 0) : !(a.width >= 0) || !std::isfinite(a.width)) {
+  // Without --width the width stays 0, "pick one" to the library; a user who types --width 0
+  // asked for no ribbon.
+  if (a.width_given && !(a.width > 0 && std::isfinite(a.width))) {
     throw zipit::Error("--width must be a positive number of mm (got " + zipit::detail::short_number(a.width) + ")");
   }
   for (std::size_t c = 0; c < a.windings.size(); ++c) {
