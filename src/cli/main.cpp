@@ -412,10 +412,11 @@ int run_make(const zipit::cli::MakeArgs& a) {
     report["ribbon"] = zipit::cli::ribbon_report(run);
     report["unfold"] = zipit::cli::unfold_report(run);
     report["zipper"] = zipit::cli::zipper_report(run);
-    for (int k = 0; k < int(run.plan.sheets.size()); ++k) {
-      zipit::write_sheet_svg(out.file(sheet_name(k, int(run.plan.sheets.size()), "svg")), run.plan.sheets[std::size_t(k)]);
-      zipit::write_sheet_dxf(out.file(sheet_name(k, int(run.plan.sheets.size()), "dxf")), run.plan.sheets[std::size_t(k)]);
-      written.push_back(sheet_name(k, int(run.plan.sheets.size()), "svg/.dxf"));
+    const int sheets = int(run.plan.sheets.size());
+    for (int k = 0; k < sheets; ++k) {
+      zipit::write_sheet_svg(out.file(sheet_name(k, sheets, "svg")), run.plan.sheets[std::size_t(k)]);
+      zipit::write_sheet_dxf(out.file(sheet_name(k, sheets, "dxf")), run.plan.sheets[std::size_t(k)]);
+      written.push_back(sheet_name(k, sheets, "svg/.dxf"));
     }
     zipit::write_ribbon_obj(out.file("ribbon.obj"), run.ribbon);
     zipit::write_flat_obj(out.file("flat.obj"), run.layout);
