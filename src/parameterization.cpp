@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <tuple>
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
@@ -156,6 +157,40 @@ std::pair<double, double> scale_terms(const RestTriangles& rest, const Eigen::Ve
 double scaled_energy(const RestTriangles& rest, const Eigen::VectorXd& X) {
   const auto [a, b] = scale_terms(rest, X);
   return std::isfinite(b) ? 2 * std::sqrt(a * b) / rest.total_area : std::numeric_limits<double>::infinity();
+}
+
+// One cylinder's start: where its uv sit in X, and its triangles indexed from there.
+struct CylinderStart {
+  Eigen::Index begin, size;
+  RestTriangles rest;
+};
+
+// The map A = [[1, k], [0, t]] that, applied to a cylinder's uv before the global scale s,
+// minimizes its symmetric Dirichlet energy. Such a map keeps everything the constraints ask of the
+// start: both loops stay horizontal, horizontal edges (the loops' and so the interfaces') keep
+// their lengths, and the two copies of a seam vertex (same height) keep their offset (l, 0). With
+// J' = s A J: E = s^2 tr(A M1 A^T) + tr(A M2 A^T) / (s t)^2, M1 = sum A_t J J^T and
+// M2 = sum A_t J J^T / det(J)^2; minimized over k and t in turn, each in closed form.
+Eigen::Matrix2d best_shear_stretch(const RestTriangles& rest, const Eigen::VectorXd& X, double s) {
+  Eigen::Matrix2d M1 = Eigen::Matrix2d::Zero(), M2 = Eigen::Matrix2d::Zero();
+  for (std::size_t t = 0; t < rest.area.size(); ++t) {
+    const Eigen::Matrix2d J = triangle_jacobian(rest, t, X);
+    const Eigen::Matrix2d JJ = rest.area[t] * J * J.transpose();
+    const double det = J.determinant();
+    M1 += JJ;
+    M2 += JJ / (det * det);
+  }
+  double k = 0, t = 1;
+  for (int sweep = 0; sweep < 8; ++sweep) {
+    const Eigen::Matrix2d G = s * s * M1 + M2 / (s * s * t * t);
+    k = -G(0, 1) / G(1, 1);
+    // f(t) = const + s^2 M1_11 t^2 + (M2_00 + 2k M2_01 + k^2 M2_11) / (s^2 t^2)
+    const double a2 = M2(0, 0) + 2 * k * M2(0, 1) + k * k * M2(1, 1);
+    t = std::pow(a2 / M1(1, 1), 0.25) / s;
+  }
+  Eigen::Matrix2d A;
+  A << 1, k, 0, t;
+  return A.allFinite() && t > 0 ? A : Eigen::Matrix2d::Identity();
 }
 
 // The reduced Hessian N^T H N (lower triangle) with a fixed pattern and a precomputed map from
@@ -362,6 +397,7 @@ Eigen::VectorXd initial_parameterization(const Decomposition& d, const UvLayout&
   const double delta = transition_edges ? transition_length / double(transition_edges) : 0.0;
   Eigen::VectorXd X(2 * Eigen::Index(layout.vertex_count()));
   RestTriangles all; // every cylinder's triangles, indexed like X
+  std::vector<CylinderStart> starts;
   for (const Cylinder& c : d.cylinders) {
     const bool transition = c.far_loop.kind == LoopKind::transition;
     const double l = transition ? delta * double(c.far_loop.halfedges.size())
@@ -388,6 +424,7 @@ Eigen::VectorXd initial_parameterization(const Decomposition& d, const UvLayout&
       const bool sane = flipped_triangles(rest, start) == 0 || energy < 1e6;
       if (flipped_triangles(rest, alternative) == 0 && energy < uniform_energy && sane) start = alternative;
     }
+    starts.push_back({begin, size, rest});
     for (auto& corner : rest.corners) {
       for (Eigen::Index& v : corner) v += Eigen::Index(layout.offset[c.label]);
     }
@@ -398,8 +435,18 @@ Eigen::VectorXd initial_parameterization(const Decomposition& d, const UvLayout&
   }
   // The uniform scale s minimizing s^2 a + s^-2 b: s^4 = b / a. Left unscaled when a triangle
   // came out degenerate (b infinite), so the caller can still tell which ones.
-  const auto [a, b] = scale_terms(all, X);
-  if (std::isfinite(b)) X *= std::pow(b / a, 0.25);
+  auto [a, b] = scale_terms(all, X);
+  if (!std::isfinite(b)) return X;
+  for (int round = 0; round < 3; ++round) {
+    const double s = std::pow(b / a, 0.25);
+    for (const CylinderStart& c : starts) {
+      auto x = X.segment(c.begin, c.size);
+      const Eigen::Matrix2d A = best_shear_stretch(c.rest, x, s);
+      for (Eigen::Index v = 0; v < c.size / 2; ++v) x.segment<2>(2 * v) = A * x.segment<2>(2 * v);
+    }
+    std::tie(a, b) = scale_terms(all, X);
+  }
+  X *= std::pow(b / a, 0.25);
   return X;
 }
 
