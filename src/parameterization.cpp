@@ -198,20 +198,9 @@ Eigen::Matrix2d best_shear_stretch(const RestTriangles& rest, const Eigen::Vecto
 class ReducedAssembler {
 public:
   ReducedAssembler(const RestTriangles& rest, const Eigen::SparseMatrix<double>& N) : rest_(rest) {
-    const Eigen::SparseMatrix<double, Eigen::RowMajor> Nr = N;
-    rows_.resize(std::size_t(Nr.rows()));
-    for (Eigen::Index i = 0; i < Nr.rows(); ++i) {
-      for (Eigen::SparseMatrix<double, Eigen::RowMajor>::InnerIterator it(Nr, i); it; ++it) {
-        rows_[std::size_t(i)].push_back({int(it.col()), it.value()});
-      }
-    }
-    std::vector<Eigen::Triplet<double>> pattern;
-    pattern.reserve(21 * rest.area.size());
-    for_each_term([&](std::size_t, int, int a, int b, double) { pattern.emplace_back(a, b, 0.0); });
-    H_.resize(N.cols(), N.cols());
-    H_.setFromTriplets(pattern.begin(), pattern.end());
-    H_.makeCompressed();
-    std::vector<Eigen::Triplet<double>>().swap(pattern);
+    Nr_ = N;
+    Nr_.makeCompressed();
+    build_pattern(int(N.cols()));
     simple_.assign(rest.area.size(), {});
     for (auto& s : simple_) s.fill(-1);
     for_each_term([&](std::size_t t, int rs, int a, int b, double factor) {
@@ -265,22 +254,69 @@ private:
     double factor;
   };
   Eigen::Index var(std::size_t t, int local) const { return 2 * rest_.corners[t][std::size_t(local / 2)] + local % 2; }
+  // The entries of row `x` of N: columns row_begin..row_end of Nr_'s arrays.
+  int row_begin(Eigen::Index x) const { return Nr_.outerIndexPtr()[x]; }
+  int row_end(Eigen::Index x) const { return Nr_.outerIndexPtr()[x + 1]; }
   bool simple(std::size_t t, int local) const {
-    const auto& row = rows_[std::size_t(var(t, local))];
-    return row.size() == 1 && row[0].second == 1.0;
+    const Eigen::Index x = var(t, local);
+    return row_end(x) - row_begin(x) == 1 && Nr_.valuePtr()[row_begin(x)] == 1.0;
   }
   template <class F> void for_each_term(F&& f) const {
+    const int* col = Nr_.innerIndexPtr();
+    const double* coef = Nr_.valuePtr();
     for (std::size_t t = 0; t < rest_.area.size(); ++t) {
       for (int r = 0; r < 6; ++r) {
+        const Eigen::Index xr = var(t, r);
         for (int s = 0; s < 6; ++s) {
-          for (auto [a, ca] : rows_[std::size_t(var(t, r))]) {
-            for (auto [b, cb] : rows_[std::size_t(var(t, s))]) {
-              if (a >= b) f(t, 6 * r + s, a, b, ca * cb);
+          const Eigen::Index xs = var(t, s);
+          for (int i = row_begin(xr); i < row_end(xr); ++i) {
+            for (int j = row_begin(xs); j < row_end(xs); ++j) {
+              if (col[i] >= col[j]) f(t, 6 * r + s, col[i], col[j], coef[i] * coef[j]);
             }
           }
         }
       }
     }
+  }
+  // The lower triangle's pattern, column by column: the rows a >= b that share a triangle with b.
+  // Built with a marker per row instead of sorting all ~21 entries per triangle (setFromTriplets
+  // took 90 ms of a 30k-face tube's 480 ms solve).
+  void build_pattern(int n) {
+    const int* col = Nr_.innerIndexPtr();
+    std::vector<int> first(std::size_t(n) + 1, 0), triangles;
+    auto for_each_column = [&](std::size_t t, auto&& f) {
+      for (int r = 0; r < 6; ++r) {
+        const Eigen::Index x = var(t, r);
+        for (int i = row_begin(x); i < row_end(x); ++i) f(col[i]);
+      }
+    };
+    for (std::size_t t = 0; t < rest_.area.size(); ++t) for_each_column(t, [&](int b) { ++first[std::size_t(b) + 1]; });
+    for (int b = 0; b < n; ++b) first[std::size_t(b) + 1] += first[std::size_t(b)];
+    triangles.resize(std::size_t(first.back()));
+    std::vector<int> fill(first.begin(), first.end() - 1);
+    for (std::size_t t = 0; t < rest_.area.size(); ++t) {
+      for_each_column(t, [&](int b) { triangles[std::size_t(fill[std::size_t(b)]++)] = int(t); });
+    }
+    std::vector<int> outer(std::size_t(n) + 1, 0), inner, mark(std::size_t(n), -1);
+    inner.reserve(std::size_t(8 * n));
+    for (int b = 0; b < n; ++b) {
+      const std::size_t column_start = inner.size();
+      for (int k = first[std::size_t(b)]; k < first[std::size_t(b) + 1]; ++k) {
+        for_each_column(std::size_t(triangles[std::size_t(k)]), [&](int a) {
+          if (a >= b && mark[std::size_t(a)] != b) {
+            mark[std::size_t(a)] = b;
+            inner.push_back(a);
+          }
+        });
+      }
+      std::sort(inner.begin() + std::ptrdiff_t(column_start), inner.end());
+      outer[std::size_t(b) + 1] = int(inner.size());
+    }
+    H_.resize(n, n);
+    H_.resizeNonZeros(Eigen::Index(inner.size()));
+    std::copy(outer.begin(), outer.end(), H_.outerIndexPtr());
+    std::copy(inner.begin(), inner.end(), H_.innerIndexPtr());
+    std::fill(H_.valuePtr(), H_.valuePtr() + inner.size(), 0.0);
   }
   int value_index(int row, int col) const {
     const int* begin = H_.innerIndexPtr() + H_.outerIndexPtr()[col];
@@ -289,7 +325,7 @@ private:
   }
 
   const RestTriangles& rest_;
-  std::vector<std::vector<std::pair<int, double>>> rows_;
+  Eigen::SparseMatrix<double, Eigen::RowMajor> Nr_;
   Eigen::SparseMatrix<double> H_;
   std::vector<std::array<int, 36>> simple_;
   std::vector<Extra> extra_;
@@ -308,6 +344,19 @@ public:
   void analyze(const Eigen::SparseMatrix<double>& H) {
     const auto lock = guard();
     const SerialOpenMP serial;
+#ifdef ZIPIT_HAVE_CHOLMOD
+    // Coarser supernodes (CHOLMOD's relaxed amalgamation, 4x its default column counts, more
+    // zeros allowed). Debian's CHOLMOD opens an OpenMP region, and with it a futex system call,
+    // for every supernode update however small: ~29k of them per 33k-face factorization. Fewer,
+    // larger supernodes halve the factorization time (T 33k: 80 -> 40 ms).
+    cholmod_common& c = solver_.cholmod();
+    c.nrelax[0] = 16;
+    c.nrelax[1] = 64;
+    c.nrelax[2] = 192;
+    c.zrelax[0] = 0.95;
+    c.zrelax[1] = 0.2;
+    c.zrelax[2] = 0.1;
+#endif
     solver_.analyzePattern(H);
   }
   bool factorize(const Eigen::SparseMatrix<double>& H) {
