@@ -19,6 +19,7 @@ find_package(CGAL REQUIRED)
 
 add_library(zipit
   src/error.cpp
+  src/allocator.cpp
   src/atomic_file.cpp
   src/mesh_build.cpp
   src/mesh_io.cpp

@@ -11,6 +11,7 @@
 #include "zipit/zipit.hpp"
 
 int main(int argc, char** argv) {
+  zipit::keep_freed_memory(); // as the command line does
   namespace fs = std::filesystem;
   fs::path dir = argc > 1 ? fs::path(argv[1])
                  : std::getenv("ZIPIT_DATA_DIR") ? fs::path(std::getenv("ZIPIT_DATA_DIR"))

@@ -29,6 +29,7 @@ void report(const char* shape, const zipit::Mesh& mesh, double build_s, const st
 } // namespace
 
 int main(int argc, char** argv) {
+  zipit::keep_freed_memory(); // as the command line does
   const double max_faces = argc > 1 ? std::atof(argv[1]) : 1e6;
   const std::string file = (std::filesystem::temp_directory_path() / "zipit_bench_mesh.off").string();
   for (double target : {1e4, 3e4, 1e5, 3e5, 1e6}) {

@@ -156,6 +156,7 @@ void run_all(const std::string& name, const zipit::Mesh& mesh, const zipit::Deco
 } // namespace
 
 int main(int argc, char** argv) {
+  zipit::keep_freed_memory(); // as the command line does
   const double max_faces = argc > 1 ? std::atof(argv[1]) : 1e6;
   const fs::path dir = argc > 2                       ? fs::path(argv[2])
                        : std::getenv("ZIPIT_DATA_DIR") ? fs::path(std::getenv("ZIPIT_DATA_DIR"))

@@ -14,6 +14,7 @@
 namespace fs = std::filesystem;
 
 int main(int argc, char** argv) {
+  zipit::keep_freed_memory(); // as the command line does
   fs::path dir = argc > 1 ? fs::path(argv[1]) : fs::path(std::getenv("HOME") ? std::getenv("HOME") : "") / ".cache/zipit/cgal-meshes";
   struct Case {
     std::string name;

@@ -1,6 +1,7 @@
 #pragma once
 // Everything zipit offers, in pipeline order.
 #include "zipit/error.hpp"
+#include "zipit/allocator.hpp"
 #include "zipit/mesh.hpp"
 #include "zipit/mesh_build.hpp"
 #include "zipit/mesh_io.hpp"

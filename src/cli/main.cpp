@@ -288,10 +288,9 @@ int run_param(const std::string& mesh_path, int k, const std::string& labels_pat
 
 // sheet-01 ... sheet-NN, zero-padded to the widest number so the names sort in order.
 std::string sheet_name(int k, int sheets, const char* ext) {
-  const int digits = std::max(2, int(std::to_string(sheets).size()));
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "sheet-%0*d.%s", digits, k + 1, ext);
-  return buf;
+  const std::size_t digits = std::max<std::size_t>(2, std::to_string(sheets).size());
+  const std::string number = std::to_string(k + 1);
+  return "sheet-" + std::string(digits - std::min(digits, number.size()), '0') + number + "." + ext;
 }
 
 int run_make(const zipit::cli::MakeArgs& a) {
@@ -468,6 +467,7 @@ int run_make(const zipit::cli::MakeArgs& a) {
 } // namespace
 
 int main(int argc, char** argv) {
+  zipit::keep_freed_memory();
   CLI::App app{"zipit: cut plans for a single ribbon that zips up into your shape"};
 
   zipit::cli::Options o;
