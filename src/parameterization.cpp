@@ -45,6 +45,106 @@ std::vector<double> arc_fractions(const Mesh& m, const std::vector<Vertex>& path
   return s;
 }
 
+class CholeskySolver {
+public:
+  const char* name() const {
+#ifdef ZIPIT_HAVE_CHOLMOD
+    return "cholmod";
+#else
+    return "eigen-simplicial-ldlt";
+#endif
+  }
+  void analyze(const Eigen::SparseMatrix<double>& H) {
+    const auto lock = guard();
+    const SerialOpenMP serial;
+#ifdef ZIPIT_HAVE_CHOLMOD
+    // Coarser supernodes (CHOLMOD's relaxed amalgamation, 4x its default column counts, more
+    // zeros allowed). Debian's CHOLMOD opens an OpenMP region, and with it a futex system call,
+    // for every supernode update however small: ~29k of them per 33k-face factorization. Fewer,
+    // larger supernodes halve the factorization time (T 33k: 80 -> 40 ms).
+    cholmod_common& c = solver_.cholmod();
+    c.nrelax[0] = 16;
+    c.nrelax[1] = 64;
+    c.nrelax[2] = 192;
+    c.zrelax[0] = 0.95;
+    c.zrelax[1] = 0.2;
+    c.zrelax[2] = 0.1;
+#endif
+    solver_.analyzePattern(H);
+  }
+  bool factorize(const Eigen::SparseMatrix<double>& H) {
+    const auto lock = guard();
+    const SerialOpenMP serial;
+    solver_.factorize(H);
+    return solver_.info() == Eigen::Success;
+  }
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) {
+    const auto lock = guard();
+    const SerialOpenMP serial;
+    return solver_.solve(b);
+  }
+
+private:
+  // Debian's serial OpenBLAS under CHOLMOD is not safe to enter from two threads at once (two
+  // pipelines on two threads gave different results, and CHOLMOD "not positive definite"), so
+  // CHOLMOD calls are serialized process-wide; everything else runs concurrently.
+  static std::unique_lock<std::mutex> guard() {
+#ifdef ZIPIT_HAVE_CHOLMOD
+    static std::mutex cholmod;
+    return std::unique_lock<std::mutex>(cholmod);
+#else
+    return {};
+#endif
+  }
+
+#ifdef ZIPIT_HAVE_CHOLMOD
+  // Debian's CHOLMOD runs each supernode in an OpenMP region with a fixed team of four threads.
+  // On a two-core machine they spin and wake each other through the kernel for every supernode:
+  // a 33k-face T took 3.6 s instead of 2.7 s. While CHOLMOD runs (under the lock above), OpenMP
+  // regions are made inactive, so it runs on the calling thread only. The OpenMP runtime is
+  // looked up at run time: it is CHOLMOD's dependency, not zipit's, and may be absent.
+  class SerialOpenMP {
+  public:
+    SerialOpenMP() {
+      if (api().set && api().get) {
+        saved_ = api().get();
+        api().set(0);
+      }
+    }
+    ~SerialOpenMP() {
+      if (saved_ >= 0) api().set(saved_);
+    }
+    SerialOpenMP(const SerialOpenMP&) = delete;
+    SerialOpenMP& operator=(const SerialOpenMP&) = delete;
+
+  private:
+    struct Api {
+      void (*set)(int) = nullptr;
+      int (*get)() = nullptr;
+    };
+    static const Api& api() {
+      static const Api functions = [] {
+        Api a;
+        a.set = reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "omp_set_max_active_levels"));
+        a.get = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "omp_get_max_active_levels"));
+        return a;
+      }();
+      return functions;
+    }
+    int saved_ = -1;
+  };
+#else
+  struct SerialOpenMP {};
+#endif
+
+#ifdef ZIPIT_HAVE_CHOLMOD
+  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver_;
+#else
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver_;
+#endif
+};
+
+
 enum class TutteWeights { uniform, mean_value };
 
 // Tutte embedding of one cut cylinder onto the rectangle [0, l] x [0, h] with the seam
@@ -122,6 +222,13 @@ void tutte_cylinder(const Cylinder& c, double l, double h, bool uniform_far, Tut
       Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(A);
       if (lu.info() != Eigen::Success) throw std::runtime_error("parameterization: Tutte system is singular");
       sol = lu.solve(rhs);
+    } else if (unknowns > 50000) {
+      // Symmetric (seam edges count on both sides) and positive definite. CHOLMOD's supernodal
+      // factorization: the 1M-face tube's start took 17 s with Eigen's simplicial one.
+      CholeskySolver cholesky;
+      cholesky.analyze(A);
+      if (!cholesky.factorize(A)) throw std::runtime_error("parameterization: Tutte system is singular");
+      for (int k = 0; k < 2; ++k) sol.col(k) = cholesky.solve(rhs.col(k));
     } else {
       Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(A); // symmetric: seam edges count on both sides
       if (ldlt.info() != Eigen::Success) throw std::runtime_error("parameterization: Tutte system is singular");
@@ -330,105 +437,6 @@ private:
   std::vector<std::array<int, 36>> simple_;
   std::vector<Extra> extra_;
   std::vector<int> diagonal_;
-};
-
-class CholeskySolver {
-public:
-  const char* name() const {
-#ifdef ZIPIT_HAVE_CHOLMOD
-    return "cholmod";
-#else
-    return "eigen-simplicial-ldlt";
-#endif
-  }
-  void analyze(const Eigen::SparseMatrix<double>& H) {
-    const auto lock = guard();
-    const SerialOpenMP serial;
-#ifdef ZIPIT_HAVE_CHOLMOD
-    // Coarser supernodes (CHOLMOD's relaxed amalgamation, 4x its default column counts, more
-    // zeros allowed). Debian's CHOLMOD opens an OpenMP region, and with it a futex system call,
-    // for every supernode update however small: ~29k of them per 33k-face factorization. Fewer,
-    // larger supernodes halve the factorization time (T 33k: 80 -> 40 ms).
-    cholmod_common& c = solver_.cholmod();
-    c.nrelax[0] = 16;
-    c.nrelax[1] = 64;
-    c.nrelax[2] = 192;
-    c.zrelax[0] = 0.95;
-    c.zrelax[1] = 0.2;
-    c.zrelax[2] = 0.1;
-#endif
-    solver_.analyzePattern(H);
-  }
-  bool factorize(const Eigen::SparseMatrix<double>& H) {
-    const auto lock = guard();
-    const SerialOpenMP serial;
-    solver_.factorize(H);
-    return solver_.info() == Eigen::Success;
-  }
-  Eigen::VectorXd solve(const Eigen::VectorXd& b) {
-    const auto lock = guard();
-    const SerialOpenMP serial;
-    return solver_.solve(b);
-  }
-
-private:
-  // Debian's serial OpenBLAS under CHOLMOD is not safe to enter from two threads at once (two
-  // pipelines on two threads gave different results, and CHOLMOD "not positive definite"), so
-  // CHOLMOD calls are serialized process-wide; everything else runs concurrently.
-  static std::unique_lock<std::mutex> guard() {
-#ifdef ZIPIT_HAVE_CHOLMOD
-    static std::mutex cholmod;
-    return std::unique_lock<std::mutex>(cholmod);
-#else
-    return {};
-#endif
-  }
-
-#ifdef ZIPIT_HAVE_CHOLMOD
-  // Debian's CHOLMOD runs each supernode in an OpenMP region with a fixed team of four threads.
-  // On a two-core machine they spin and wake each other through the kernel for every supernode:
-  // a 33k-face T took 3.6 s instead of 2.7 s. While CHOLMOD runs (under the lock above), OpenMP
-  // regions are made inactive, so it runs on the calling thread only. The OpenMP runtime is
-  // looked up at run time: it is CHOLMOD's dependency, not zipit's, and may be absent.
-  class SerialOpenMP {
-  public:
-    SerialOpenMP() {
-      if (api().set && api().get) {
-        saved_ = api().get();
-        api().set(0);
-      }
-    }
-    ~SerialOpenMP() {
-      if (saved_ >= 0) api().set(saved_);
-    }
-    SerialOpenMP(const SerialOpenMP&) = delete;
-    SerialOpenMP& operator=(const SerialOpenMP&) = delete;
-
-  private:
-    struct Api {
-      void (*set)(int) = nullptr;
-      int (*get)() = nullptr;
-    };
-    static const Api& api() {
-      static const Api functions = [] {
-        Api a;
-        a.set = reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "omp_set_max_active_levels"));
-        a.get = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "omp_get_max_active_levels"));
-        return a;
-      }();
-      return functions;
-    }
-    int saved_ = -1;
-  };
-#else
-  struct SerialOpenMP {};
-#endif
-
-#ifdef ZIPIT_HAVE_CHOLMOD
-  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver_;
-#else
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver_;
-#endif
 };
 
 } // namespace
