@@ -142,8 +142,23 @@ TEST_CASE("parameterization: the T's start stays near-isometric as the mesh is r
     for (const Cylinder& c : dt.cylinders) append_rest_triangles(c.cut.mesh, Eigen::Index(layout.offset[c.label]), rest);
     const Eigen::VectorXd X = initial_parameterization(dt, layout);
     CHECK(flipped_triangles(rest, X) == 0);
-    CHECK(symmetric_dirichlet_energy(rest, X) < 8);
+    // Each cylinder's best shear and vertical stretch take it below 5.5 (5.53 and 6.28 without them).
+    CHECK(symmetric_dirichlet_energy(rest, X) < 5.5);
+    // ... and keep every constraint: loops straight, interfaces matching, seams periodic.
+    CHECK((build_constraints(tee.mesh, dt).matrix() * X).cwiseAbs().maxCoeff() < 1e-9);
   }
+}
+
+TEST_CASE("parameterization: Newton's line search stretches short steps (the T in at most 10 iterations)", "[param]") {
+  // Along the Newton direction the T's energy keeps falling well past the full step; with the
+  // step doubled while it does, resolution 10 converges in 8 iterations (12 with full steps only).
+  TShapeOptions to;
+  to.resolution = 10;
+  const TShape tee = make_t_shape(to);
+  const Parameterization p = parameterize(tee.mesh, decompose(tee.mesh, tee.labels));
+  CHECK(p.converged);
+  CHECK(p.iterations <= 10);
+  for (std::size_t k = 1; k < p.energy_history.size(); ++k) CHECK(p.energy_history[k] < p.energy_history[k - 1]);
 }
 
 TEST_CASE("parameterization: the T is seamless, straight and flip-free at every iteration", "[param]") {
@@ -231,6 +246,10 @@ TEST_CASE("parameterization: homer in six cylinders starts and ends flip-free", 
   CHECK(p.converged);
   CHECK(std::isfinite(p.initial_energy));
   CHECK(p.energy < p.initial_energy);
+  // With the shear-and-stretch start and the longer steps: start 418 (3141 from the Tutte layouts
+  // alone) and 29 iterations (67).
+  CHECK(p.initial_energy < 1000);
+  CHECK(p.iterations <= 40);
 }
 
 TEST_CASE("parameterization: auto-decomposed CGAL meshes start and end flip-free for k = 2..8", "[param][cgal][slow]") {
