@@ -144,7 +144,6 @@ private:
 #endif
 };
 
-
 enum class TutteWeights { uniform, mean_value };
 
 // Tutte embedding of one cut cylinder onto the rectangle [0, l] x [0, h] with the seam
@@ -266,10 +265,10 @@ double scaled_energy(const RestTriangles& rest, const Eigen::VectorXd& X) {
   return std::isfinite(b) ? 2 * std::sqrt(a * b) / rest.total_area : std::numeric_limits<double>::infinity();
 }
 
-// One cylinder's start: where its uv sit in X, and its triangles indexed from there.
+// One cylinder's start: where its uv sit in X, and where its triangles sit among all of them.
 struct CylinderStart {
   Eigen::Index begin, size;
-  RestTriangles rest;
+  std::size_t first_triangle, end_triangle;
 };
 
 // The map A = [[1, k], [0, t]] that, applied to a cylinder's uv before the global scale s,
@@ -278,9 +277,10 @@ struct CylinderStart {
 // their lengths, and the two copies of a seam vertex (same height) keep their offset (l, 0). With
 // J' = s A J: E = s^2 tr(A M1 A^T) + tr(A M2 A^T) / (s t)^2, M1 = sum A_t J J^T and
 // M2 = sum A_t J J^T / det(J)^2; minimized over k and t in turn, each in closed form.
-Eigen::Matrix2d best_shear_stretch(const RestTriangles& rest, const Eigen::VectorXd& X, double s) {
+Eigen::Matrix2d best_shear_stretch(const RestTriangles& rest, const CylinderStart& c, const Eigen::VectorXd& X,
+                                   double s) {
   Eigen::Matrix2d M1 = Eigen::Matrix2d::Zero(), M2 = Eigen::Matrix2d::Zero();
-  for (std::size_t t = 0; t < rest.area.size(); ++t) {
+  for (std::size_t t = c.first_triangle; t < c.end_triangle; ++t) {
     const Eigen::Matrix2d J = triangle_jacobian(rest, t, X);
     const Eigen::Matrix2d JJ = rest.area[t] * J * J.transpose();
     const double det = J.determinant();
@@ -481,7 +481,7 @@ Eigen::VectorXd initial_parameterization(const Decomposition& d, const UvLayout&
       const bool sane = flipped_triangles(rest, start) == 0 || energy < 1e6;
       if (flipped_triangles(rest, alternative) == 0 && energy < uniform_energy && sane) start = alternative;
     }
-    starts.push_back({begin, size, rest});
+    starts.push_back({begin, size, all.area.size(), all.area.size() + rest.area.size()});
     for (auto& corner : rest.corners) {
       for (Eigen::Index& v : corner) v += Eigen::Index(layout.offset[c.label]);
     }
@@ -497,8 +497,8 @@ Eigen::VectorXd initial_parameterization(const Decomposition& d, const UvLayout&
   for (int round = 0; round < 3; ++round) {
     const double s = std::pow(b / a, 0.25);
     for (const CylinderStart& c : starts) {
+      const Eigen::Matrix2d A = best_shear_stretch(all, c, X, s);
       auto x = X.segment(c.begin, c.size);
-      const Eigen::Matrix2d A = best_shear_stretch(c.rest, x, s);
       for (Eigen::Index v = 0; v < c.size / 2; ++v) x.segment<2>(2 * v) = A * x.segment<2>(2 * v);
     }
     std::tie(a, b) = scale_terms(all, X);

@@ -31,12 +31,17 @@ Eigen::Index rank_of(const Eigen::SparseMatrix<double>& A) {
 
 double kernel_energy(const Eigen::Matrix2d& J) { return J.squaredNorm() * (1 + 1 / std::pow(J.determinant(), 2)); }
 
+// Every cylinder's triangles, indexed like the stacked uv of `layout`.
+RestTriangles rest_triangles(const Decomposition& d, const UvLayout& layout) {
+  RestTriangles rest;
+  for (const Cylinder& c : d.cylinders) append_rest_triangles(c.cut.mesh, Eigen::Index(layout.offset[c.label]), rest);
+  return rest;
+}
+
 // Flipped or degenerate triangles of the Tutte start.
 int start_flips(const Decomposition& d) {
   const UvLayout layout = uv_layout(d);
-  RestTriangles rest;
-  for (const Cylinder& c : d.cylinders) append_rest_triangles(c.cut.mesh, Eigen::Index(layout.offset[c.label]), rest);
-  return flipped_triangles(rest, initial_parameterization(d, layout));
+  return flipped_triangles(rest_triangles(d, layout), initial_parameterization(d, layout));
 }
 
 } // namespace
@@ -138,8 +143,7 @@ TEST_CASE("parameterization: the T's start stays near-isometric as the mesh is r
     const TShape tee = make_t_shape(to);
     const Decomposition dt = decompose(tee.mesh, tee.labels);
     const UvLayout layout = uv_layout(dt);
-    RestTriangles rest;
-    for (const Cylinder& c : dt.cylinders) append_rest_triangles(c.cut.mesh, Eigen::Index(layout.offset[c.label]), rest);
+    const RestTriangles rest = rest_triangles(dt, layout);
     const Eigen::VectorXd X = initial_parameterization(dt, layout);
     CHECK(flipped_triangles(rest, X) == 0);
     // Each cylinder's best shear and vertical stretch take it below 5.5 (5.53 and 6.28 without them).
