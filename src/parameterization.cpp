@@ -241,12 +241,6 @@ void tutte_cylinder(const Cylinder& c, double l, double h, bool uniform_far, Tut
   }
 }
 
-RestTriangles rest_of(const Decomposition& d, const UvLayout& layout) {
-  RestTriangles rest;
-  for (const Cylinder& c : d.cylinders) append_rest_triangles(c.cut.mesh, Eigen::Index(layout.offset[c.label]), rest);
-  return rest;
-}
-
 // Sum of A|J|^2 and A|J^-1|^2: scaling X by s changes the energy to s^2 a + s^-2 b.
 std::pair<double, double> scale_terms(const RestTriangles& rest, const Eigen::VectorXd& X) {
   double a = 0, b = 0;
@@ -439,9 +433,9 @@ private:
   std::vector<int> diagonal_;
 };
 
-} // namespace
-
-Eigen::VectorXd initial_parameterization(const Decomposition& d, const UvLayout& layout) {
+// The start, and in `all` every cylinder's triangles indexed like it (built on the way, so
+// parameterize() need not build them again).
+Eigen::VectorXd start_and_triangles(const Decomposition& d, const UvLayout& layout, RestTriangles& all) {
   // One edge length for every transition loop, so both copies of an interface edge match.
   double transition_length = 0;
   std::size_t transition_edges = 0;
@@ -453,7 +447,7 @@ Eigen::VectorXd initial_parameterization(const Decomposition& d, const UvLayout&
   }
   const double delta = transition_edges ? transition_length / double(transition_edges) : 0.0;
   Eigen::VectorXd X(2 * Eigen::Index(layout.vertex_count()));
-  RestTriangles all; // every cylinder's triangles, indexed like X
+  all = RestTriangles();
   std::vector<CylinderStart> starts;
   for (const Cylinder& c : d.cylinders) {
     const bool transition = c.far_loop.kind == LoopKind::transition;
@@ -505,6 +499,13 @@ Eigen::VectorXd initial_parameterization(const Decomposition& d, const UvLayout&
   }
   X *= std::pow(b / a, 0.25);
   return X;
+}
+
+} // namespace
+
+Eigen::VectorXd initial_parameterization(const Decomposition& d, const UvLayout& layout) {
+  RestTriangles all;
+  return start_and_triangles(d, layout, all);
 }
 
 namespace {
@@ -559,8 +560,8 @@ Parameterization parameterize(const Mesh& mesh, const Decomposition& d, const Pa
   result.seconds_elimination = since(clock);
 
   clock = Clock::now();
-  Eigen::VectorXd X = initial_parameterization(d, system.layout);
-  const RestTriangles rest = rest_of(d, system.layout);
+  RestTriangles rest;
+  Eigen::VectorXd X = start_and_triangles(d, system.layout, rest);
   if (flipped_triangles(rest, X) > 0) throw Error(squeezed_message(d, rest, X));
   Eigen::VectorXd z(Eigen::Index(basis.free_variables.size()));
   for (std::size_t j = 0; j < basis.free_variables.size(); ++j) z[Eigen::Index(j)] = X[Eigen::Index(basis.free_variables[j])];
