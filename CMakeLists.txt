@@ -33,6 +33,7 @@ add_library(zipit
   src/constraints.cpp
   src/symmetric_dirichlet.cpp
   src/parameterization.cpp
+  src/openmp_inline.cpp
   src/param_view.cpp
   src/cut_plan.cpp
   src/preview.cpp
@@ -62,7 +63,13 @@ if(ZIPIT_WITH_CHOLMOD)
     message(STATUS "zipit: using CHOLMOD (${ZIPIT_CHOLMOD_LIBRARY})")
     target_compile_definitions(zipit PRIVATE ZIPIT_HAVE_CHOLMOD)
     target_include_directories(zipit PRIVATE ${ZIPIT_CHOLMOD_INCLUDE_DIR})
-    target_link_libraries(zipit PRIVATE ${ZIPIT_CHOLMOD_LIBRARY})
+    target_link_libraries(zipit PRIVATE ${ZIPIT_CHOLMOD_LIBRARY} ${CMAKE_DL_LIBS})
+    # Debian's CHOLMOD opens an OpenMP region (and with it a futex system call) for every
+    # supernode; zipit runs those regions as plain calls while it factorizes (openmp_inline.cpp).
+    option(ZIPIT_INLINE_OPENMP_REGIONS "Run CHOLMOD's OpenMP regions inline on the calling thread" ON)
+    if(ZIPIT_INLINE_OPENMP_REGIONS)
+      target_compile_definitions(zipit PRIVATE ZIPIT_INLINE_OPENMP_REGIONS)
+    endif()
   else()
     message(STATUS "zipit: CHOLMOD not found, using Eigen's SimplicialLDLT")
   endif()

@@ -19,6 +19,7 @@
 
 #include <CGAL/boost/graph/helpers.h>
 
+#include "zipit/detail/openmp_inline.hpp"
 #include "zipit/detail/symmetric_dirichlet_kernel.hpp"
 #include "zipit/error.hpp"
 #include "zipit/symmetric_dirichlet.hpp"
@@ -57,19 +58,6 @@ public:
   void analyze(const Eigen::SparseMatrix<double>& H) {
     const auto lock = guard();
     const SerialOpenMP serial;
-#ifdef ZIPIT_HAVE_CHOLMOD
-    // Coarser supernodes (CHOLMOD's relaxed amalgamation, 4x its default column counts, more
-    // zeros allowed). Debian's CHOLMOD opens an OpenMP region, and with it a futex system call,
-    // for every supernode update however small: ~29k of them per 33k-face factorization. Fewer,
-    // larger supernodes halve the factorization time (T 33k: 80 -> 40 ms).
-    cholmod_common& c = solver_.cholmod();
-    c.nrelax[0] = 16;
-    c.nrelax[1] = 64;
-    c.nrelax[2] = 192;
-    c.zrelax[0] = 0.95;
-    c.zrelax[1] = 0.2;
-    c.zrelax[2] = 0.1;
-#endif
     solver_.analyzePattern(H);
   }
   bool factorize(const Eigen::SparseMatrix<double>& H) {
@@ -100,9 +88,11 @@ private:
 #ifdef ZIPIT_HAVE_CHOLMOD
   // Debian's CHOLMOD runs each supernode in an OpenMP region with a fixed team of four threads.
   // On a two-core machine they spin and wake each other through the kernel for every supernode:
-  // a 33k-face T took 3.6 s instead of 2.7 s. While CHOLMOD runs (under the lock above), OpenMP
-  // regions are made inactive, so it runs on the calling thread only. The OpenMP runtime is
-  // looked up at run time: it is CHOLMOD's dependency, not zipit's, and may be absent.
+  // a 33k-face T took 3.6 s instead of 2.7 s. While CHOLMOD runs (under the lock above), its
+  // regions run inline on the calling thread (detail/openmp_inline.hpp: even a one-thread team
+  // costs a system call per supernode); where they still reach the runtime (inside a caller's
+  // own parallel region) they are made inactive. The OpenMP runtime is looked up at run time:
+  // it is CHOLMOD's dependency, not zipit's, and may be absent.
   class SerialOpenMP {
   public:
     SerialOpenMP() {
@@ -132,6 +122,7 @@ private:
       return functions;
     }
     int saved_ = -1;
+    detail::InlineOpenMPRegions inline_;
   };
 #else
   struct SerialOpenMP {};

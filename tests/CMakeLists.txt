@@ -25,6 +25,7 @@ add_executable(zipit_tests
   test_cli_catalogue.cpp
   test_threads.cpp
   test_allocator.cpp
+  test_openmp_inline.cpp
 )
 target_link_libraries(zipit_tests PRIVATE zipit::zipit Catch2::Catch2)
 target_compile_definitions(zipit_tests PRIVATE ZIPIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
