@@ -16,6 +16,9 @@
 
 #include <Eigen/CholmodSupport>
 #endif
+#ifdef ZIPIT_HAVE_UMFPACK
+#include <Eigen/UmfPackSupport>
+#endif
 
 #include <CGAL/boost/graph/helpers.h>
 
@@ -46,6 +49,18 @@ std::vector<double> arc_fractions(const Mesh& m, const std::vector<Vertex>& path
   return s;
 }
 
+// Debian's serial OpenBLAS, which CHOLMOD and UMFPACK call, is not safe to enter from two threads
+// at once (two pipelines on two threads gave different results, and CHOLMOD "not positive
+// definite"), so their calls are serialized process-wide; everything else runs concurrently.
+std::unique_lock<std::mutex> lock_suitesparse() {
+#if defined(ZIPIT_HAVE_CHOLMOD) || defined(ZIPIT_HAVE_UMFPACK)
+  static std::mutex suitesparse;
+  return std::unique_lock<std::mutex>(suitesparse);
+#else
+  return {};
+#endif
+}
+
 class CholeskySolver {
 public:
   const char* name() const {
@@ -56,35 +71,23 @@ public:
 #endif
   }
   void analyze(const Eigen::SparseMatrix<double>& H) {
-    const auto lock = guard();
+    const auto lock = lock_suitesparse();
     const SerialOpenMP serial;
     solver_.analyzePattern(H);
   }
   bool factorize(const Eigen::SparseMatrix<double>& H) {
-    const auto lock = guard();
+    const auto lock = lock_suitesparse();
     const SerialOpenMP serial;
     solver_.factorize(H);
     return solver_.info() == Eigen::Success;
   }
   Eigen::VectorXd solve(const Eigen::VectorXd& b) {
-    const auto lock = guard();
+    const auto lock = lock_suitesparse();
     const SerialOpenMP serial;
     return solver_.solve(b);
   }
 
 private:
-  // Debian's serial OpenBLAS under CHOLMOD is not safe to enter from two threads at once (two
-  // pipelines on two threads gave different results, and CHOLMOD "not positive definite"), so
-  // CHOLMOD calls are serialized process-wide; everything else runs concurrently.
-  static std::unique_lock<std::mutex> guard() {
-#ifdef ZIPIT_HAVE_CHOLMOD
-    static std::mutex cholmod;
-    return std::unique_lock<std::mutex>(cholmod);
-#else
-    return {};
-#endif
-  }
-
 #ifdef ZIPIT_HAVE_CHOLMOD
   // Debian's CHOLMOD runs each supernode in an OpenMP region with a fixed team of four threads.
   // On a two-core machine they spin and wake each other through the kernel for every supernode:
@@ -209,20 +212,23 @@ void tutte_cylinder(const Cylinder& c, double l, double h, bool uniform_far, Tut
     Eigen::SparseMatrix<double> A(unknowns, unknowns);
     A.setFromTriplets(triplets.begin(), triplets.end());
     if (mvc) { // mean value weights are not symmetric
+      // UMFPACK, when SuiteSparse has it, factorizes these about twice as fast as Eigen's
+      // SparseLU (T 310k: start 2.0 -> 1.1 s).
+#ifdef ZIPIT_HAVE_UMFPACK
+      const auto lock = lock_suitesparse();
+      Eigen::UmfPackLU<Eigen::SparseMatrix<double>> lu(A);
+#else
       Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(A);
+#endif
       if (lu.info() != Eigen::Success) throw std::runtime_error("parameterization: Tutte system is singular");
       sol = lu.solve(rhs);
-    } else if (unknowns > 50000) {
+    } else {
       // Symmetric (seam edges count on both sides) and positive definite. CHOLMOD's supernodal
-      // factorization: the 1M-face tube's start took 17 s with Eigen's simplicial one.
+      // factorization when present: the 1M-face tube's start took 17 s with Eigen's simplicial one.
       CholeskySolver cholesky;
       cholesky.analyze(A);
       if (!cholesky.factorize(A)) throw std::runtime_error("parameterization: Tutte system is singular");
       for (int k = 0; k < 2; ++k) sol.col(k) = cholesky.solve(rhs.col(k));
-    } else {
-      Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(A); // symmetric: seam edges count on both sides
-      if (ldlt.info() != Eigen::Success) throw std::runtime_error("parameterization: Tutte system is singular");
-      sol = ldlt.solve(rhs);
     }
   }
   for (Vertex v : m.vertices()) {
