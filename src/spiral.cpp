@@ -6,7 +6,9 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <limits>
 #include <numeric>
+#include <queue>
 #include <sstream>
 
 #include "zipit/detail/far_loop.hpp"
@@ -198,6 +200,100 @@ double windings_for_width(double period, double height, double width, bool ferma
   return height / spacing * std::sqrt(1 - (spacing / period) * (spacing / period));
 }
 
+namespace {
+
+// SpiralOptions::surface_heights: a height for every point of a cylinder that follows both
+// loops, h d_open / (d_open + d_far) above the open loop, d the surface distance to each loop
+// (Dijkstra over the cut mesh's edges, the seam copies joined). It is 0 on the open loop and h
+// on the far loop, like the parameter height, so the lines still meet the loops and cross the
+// interfaces where they did. Where a loop is straight in the domain but not equally far from
+// the other loop on the surface (the T's arms: 3 to 4 radii), the parameter height squeezes
+// adjacent windings together (to 0.46 of the mean spacing on the T); this one does not (0.64).
+// Tabulated per sample column along the parameter height, made monotone, and inverted.
+class HeightWarp {
+public:
+  HeightWarp(const Cylinder& c, const CylinderParam& p, const detail::UvLocator& locator, double step, int columns) {
+    const Mesh& m = c.cut.mesh;
+    const std::size_t nv = m.number_of_vertices();
+    std::vector<std::vector<std::pair<std::size_t, double>>> nbr(nv);
+    for (Edge e : m.edges()) {
+      const Vertex a = m.vertex(e, 0), b = m.vertex(e, 1);
+      const double len = std::sqrt(CGAL::squared_distance(m.point(a), m.point(b)));
+      nbr[a.idx()].push_back({b.idx(), len});
+      nbr[b.idx()].push_back({a.idx(), len});
+    }
+    for (std::size_t j = 0; j < c.cut.seam_a.size(); ++j) {
+      nbr[c.cut.seam_a[j].idx()].push_back({c.cut.seam_b[j].idx(), 0.0});
+      nbr[c.cut.seam_b[j].idx()].push_back({c.cut.seam_a[j].idx(), 0.0});
+    }
+    const std::vector<double> d_open = distances(nbr, c.cut.open_loop), d_far = distances(nbr, c.cut.far_loop);
+    y0_ = p.uv[c.cut.open_loop[0].idx()].y();
+    h_ = p.height;
+    std::vector<double> phi(nv);
+    for (std::size_t v = 0; v < nv; ++v) {
+      const double sum = d_open[v] + d_far[v];
+      phi[v] = y0_ + (sum > 0 ? h_ * d_open[v] / sum : 0);
+    }
+    tables_.resize(std::size_t(columns));
+    for (int j = 0; j < columns; ++j) {
+      std::vector<double>& t = tables_[std::size_t(j)];
+      t.resize(samples_ + 1);
+      for (int k = 0; k <= samples_; ++k) {
+        const double y = y0_ + h_ * k / samples_;
+        const auto where = locator.locate({j * step, y});
+        double f = y;
+        if (where) {
+          f = 0;
+          int corner = 0;
+          for (Vertex v : CGAL::vertices_around_face(m.halfedge(where->face), m)) f += where->barycentric[corner++] * phi[v.idx()];
+        }
+        t[std::size_t(k)] = f;
+      }
+      t.front() = y0_;
+      t.back() = y0_ + h_;
+      for (int k = 1; k <= samples_; ++k) t[std::size_t(k)] = std::max(t[std::size_t(k)], t[std::size_t(k - 1)]);
+    }
+  }
+  /// The parameter height in sample column `column` whose warped height is `target`.
+  double parameter_height(int column, double target) const {
+    const std::vector<double>& t = tables_[std::size_t(column)];
+    if (target <= t.front()) return y0_;
+    if (target >= t.back()) return y0_ + h_;
+    const std::size_t k = std::size_t(std::upper_bound(t.begin(), t.end(), target) - t.begin());
+    const double a = t[k] > t[k - 1] ? (target - t[k - 1]) / (t[k] - t[k - 1]) : 0;
+    return y0_ + h_ * (double(k - 1) + a) / samples_;
+  }
+
+private:
+  static std::vector<double> distances(const std::vector<std::vector<std::pair<std::size_t, double>>>& nbr,
+                                       const std::vector<Vertex>& sources) {
+    std::vector<double> d(nbr.size(), std::numeric_limits<double>::infinity());
+    using Item = std::pair<double, std::size_t>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+    for (Vertex v : sources) {
+      d[v.idx()] = 0;
+      queue.push({0.0, v.idx()});
+    }
+    while (!queue.empty()) {
+      const auto [dv, v] = queue.top();
+      queue.pop();
+      if (dv > d[v]) continue;
+      for (const auto& [w, len] : nbr[v]) {
+        if (dv + len < d[w]) {
+          d[w] = dv + len;
+          queue.push({d[w], w});
+        }
+      }
+    }
+    return d;
+  }
+  static constexpr int samples_ = 256;
+  double y0_ = 0, h_ = 0;
+  std::vector<std::vector<double>> tables_;
+};
+
+} // namespace
+
 Spiral make_spiral(const Mesh& mesh, const Decomposition& d, const Parameterization& param,
                    const SpiralOptions& options) {
   options.validate(d);
@@ -311,8 +407,18 @@ Spiral make_spiral(const Mesh& mesh, const Decomposition& d, const Parameterizat
     locators[std::size_t(c)] = std::make_unique<detail::UvLocator>(d.cylinders[std::size_t(c)].cut.mesh,
                                                                   param.cylinders[std::size_t(c)].uv, l[std::size_t(c)]);
   }
-  auto add_point = [&](int line_index, const Eigen::Vector2d& unwrapped, int column) {
+  std::vector<std::unique_ptr<HeightWarp>> warps(static_cast<std::size_t>(n));
+  if (options.surface_heights) {
+    for (int c = 0; c < n; ++c) {
+      warps[std::size_t(c)] = std::make_unique<HeightWarp>(d.cylinders[std::size_t(c)], param.cylinders[std::size_t(c)],
+                                                            *locators[std::size_t(c)], sp.grid_step[std::size_t(c)], columns[std::size_t(c)]);
+    }
+  }
+  auto add_point = [&](int line_index, Eigen::Vector2d unwrapped, int column) {
     const SpiralLine& ln = sp.lines[std::size_t(line_index)];
+    if (column >= 0 && warps[std::size_t(ln.cylinder)]) {
+      unwrapped.y() = warps[std::size_t(ln.cylinder)]->parameter_height(column, unwrapped.y());
+    }
     const auto where = locators[std::size_t(ln.cylinder)]->locate(unwrapped);
     if (!where) {
       throw std::logic_error("spiral: a curve point left the domain of cylinder " + std::to_string(ln.cylinder));

@@ -29,6 +29,27 @@ Prepared tee(int resolution = 10) {
   return p;
 }
 
+// The closest approach of the curve to itself between samples more than `exclude` apart along it.
+double closest_approach(const Spiral& s, double exclude, std::string* where = nullptr) {
+  double closest = 1e300;
+  for (std::size_t i = 0; i < s.points.size(); ++i) {
+    for (std::size_t j = i + 1; j < s.points.size(); ++j) {
+      if (std::abs(s.points[i].arc_length - s.points[j].arc_length) < exclude) continue;
+      const double dist = (s.points[i].position - s.points[j].position).norm();
+      if (dist < closest) {
+        closest = dist;
+        if (where) {
+          *where = "points " + std::to_string(i) + " (cyl " + std::to_string(s.points[i].cylinder) + ", line " +
+                   std::to_string(s.points[i].line) + ", v " + std::to_string(s.points[i].uv.y()) + ") and " +
+                   std::to_string(j) + " (cyl " + std::to_string(s.points[j].cylinder) + ", line " +
+                   std::to_string(s.points[j].line) + ", v " + std::to_string(s.points[j].uv.y()) + ")";
+        }
+      }
+    }
+  }
+  return closest;
+}
+
 // Gaps between consecutive samples; turns (along an open loop) excluded.
 double largest_step(const Spiral& s) {
   double step = 0;
@@ -110,6 +131,7 @@ TEST_CASE("spiral: the T gets one connected curve from open end to open end", "[
   const Prepared p = tee(10);
   SpiralOptions so;
   so.width = 0.4;
+  so.surface_heights = true; // the paper's heights squeeze the arms' windings (see below)
   const Spiral s = make_spiral(p.mesh, p.decomposition, p.param, so);
   const std::size_t n = p.decomposition.cylinders.size();
   REQUIRE(n == 3);
@@ -142,30 +164,59 @@ TEST_CASE("spiral: the T gets one connected curve from open end to open end", "[
   }
   // Connected: no gap larger than a few sample steps (turns run along the open loop).
   CHECK(largest_step(s) < 4 * so.width);
-  // Never much closer to itself than the spacing, away from its own neighbourhood. Near the
-  // junctions (cone points of the parameterization, 3 pi around) the map compresses: there the
-  // closest approach is measured at 0.46 of the mean spacing (resolutions 10 and 16), so the
-  // bound is 0.4 rather than the 0.5 we would like.
-  double closest = 1e300;
+  // Never closer to itself than half the spacing, away from its own neighbourhood (with the
+  // paper's parameter heights: 0.46 of it, see the next test).
   std::string where;
-  for (std::size_t i = 0; i < s.points.size(); ++i) {
-    for (std::size_t j = i + 1; j < s.points.size(); ++j) {
-      if (std::abs(s.points[i].arc_length - s.points[j].arc_length) < 2 * so.width) continue;
-      const double dist = (s.points[i].position - s.points[j].position).norm();
-      if (dist < closest) {
-        closest = dist;
-        where = "points " + std::to_string(i) + " (cyl " + std::to_string(s.points[i].cylinder) + ", line " +
-                std::to_string(s.points[i].line) + ", v " + std::to_string(s.points[i].uv.y()) + ") and " +
-                std::to_string(j) + " (cyl " + std::to_string(s.points[j].cylinder) + ", line " +
-                std::to_string(s.points[j].line) + ", v " + std::to_string(s.points[j].uv.y()) + ")";
-      }
-    }
-  }
+  const double closest = closest_approach(s, 2 * so.width, &where);
   INFO("closest " << closest << " at " << where << ", spacing " << s.spacing_mean);
-  CHECK(closest > 0.4 * s.spacing_mean);
+  CHECK(closest > 0.5 * s.spacing_mean);
   CHECK(s.length > 0);
   CHECK(s.spacing_cv < 0.5);
   REQUIRE(s.kink_degrees.size() == 2);
+}
+
+TEST_CASE("spiral: surface heights keep the windings apart where the parameter heights squeeze them", "[spiral]") {
+  // The T's arms are 3 radii long below the junction and 4 above it, yet their far loops are
+  // straight in the domain: the parameter height squeezes the short side's windings together.
+  const Prepared p = tee(16);
+  for (double width : {0.4, 0.25}) {
+    SpiralOptions surface, parameter;
+    surface.width = parameter.width = width;
+    surface.surface_heights = true;
+    const Spiral a = make_spiral(p.mesh, p.decomposition, p.param, surface);
+    const Spiral b = make_spiral(p.mesh, p.decomposition, p.param, parameter);
+    const double ca = closest_approach(a, 2 * width), cb = closest_approach(b, 2 * width);
+    INFO("width " << width << ": closest " << ca / a.spacing_mean << " of the spacing with surface heights, "
+                  << cb / b.spacing_mean << " with parameter heights");
+    CHECK(ca > 0.5 * a.spacing_mean);
+    CHECK(ca / a.spacing_mean > cb / b.spacing_mean + 0.1);
+    // Same lines, ends and crossings: only the heights in between differ.
+    REQUIRE(a.lines.size() == b.lines.size());
+    for (std::size_t k = 0; k < a.lines.size(); ++k) {
+      CHECK((a.lines[k].start - b.lines[k].start).norm() < 1e-12);
+      CHECK((a.lines[k].end - b.lines[k].end).norm() < 1e-12);
+      CHECK((a.points[a.lines[k].first].position - b.points[b.lines[k].first].position).norm() < 1e-9);
+      CHECK((a.points[a.lines[k].last].position - b.points[b.lines[k].last].position).norm() < 1e-9);
+    }
+    CHECK(std::abs(a.length - b.length) < 0.05 * b.length);
+  }
+}
+
+TEST_CASE("spiral: on an isometric tube surface heights are the parameter heights", "[spiral]") {
+  TubeOptions o{1.0, 4.0, 48, 0, false};
+  const Mesh tube = make_tube(o);
+  const Decomposition d = decompose(tube, std::vector<int>(tube.number_of_faces(), 0));
+  const Parameterization param = parameterize(tube, d);
+  SpiralOptions surface, parameter;
+  surface.width = parameter.width = 0.5;
+  surface.surface_heights = true;
+  const Spiral a = make_spiral(tube, d, param, surface);
+  const Spiral b = make_spiral(tube, d, param, parameter);
+  REQUIRE(a.points.size() == b.points.size());
+  double worst = 0;
+  for (std::size_t i = 0; i < a.points.size(); ++i) worst = std::max(worst, (a.points[i].position - b.points[i].position).norm());
+  INFO("largest move " << worst);
+  CHECK(worst < 1e-3 * a.spacing_mean);
 }
 
 TEST_CASE("spiral: order, windings and passing points change the curve as documented", "[spiral]") {
