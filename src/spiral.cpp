@@ -324,6 +324,7 @@ Spiral make_spiral(const Mesh& mesh, const Decomposition& d, const Parameterizat
     if (!(sp.windings[std::size_t(c)] > 0)) throw Error("cylinder " + std::to_string(c) + " gets no winding");
   }
   sp.period = l;
+  sp.surface_heights = options.surface_heights;
 
   // Crossings and passing points.
   std::vector<CrossingArc> arcs;

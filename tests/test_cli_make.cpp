@@ -336,6 +336,17 @@ Obj read_obj(const fs::path& path) {
   return obj;
 }
 
+TEST_CASE("cli make: --surface-heights changes the curve between the loops, not its ends", "[cli][make]") {
+  const MakeRun& r = good_run("--stop-after spiral --surface-heights");
+  const MakeRun& plain = good_run("--stop-after spiral");
+  CHECK(r.report["spiral"]["surface_heights"] == true);
+  CHECK(plain.report["spiral"]["surface_heights"] == false);
+  CHECK(test::read_text(r.out / "spiral.obj") != test::read_text(plain.out / "spiral.obj"));
+  CHECK(r.report["spiral"]["passing"] == plain.report["spiral"]["passing"]);
+  CHECK(r.report["spiral"]["windings"] == plain.report["spiral"]["windings"]);
+  CHECK(r.report["spiral"]["samples"] == plain.report["spiral"]["samples"]);
+}
+
 // ---- bad input --------------------------------------------------------------------------------
 
 // Runs `PREFIX zipit ARGS` (PREFIX e.g. "setpriv ... "), output captured in `dir`.

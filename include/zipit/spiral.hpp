@@ -95,6 +95,7 @@ struct Spiral {
   double length = 0;                  ///< total length of the lines in 3D (the zipper)
   std::vector<double> kink_degrees;   ///< per crossing: angle between the 3D tangents there
   double spacing_mean = 0, spacing_cv = 0; ///< over the rulings' 3D lengths
+  bool surface_heights = false;       ///< the heights the lines are straight in, as asked
   /// True when the segment from points[i] to points[i + 1] is a turn along an open loop.
   bool is_turn(std::size_t i) const;
 };

@@ -58,7 +58,8 @@ json spiral_report(const Spiral& s) {
               {"passing", s.passing},
               {"kink_degrees", s.kink_degrees},
               {"samples", s.points.size()},
-              {"lines", s.lines.size()}};
+              {"lines", s.lines.size()},
+              {"surface_heights", s.surface_heights}};
 }
 
 namespace {
