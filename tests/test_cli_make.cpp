@@ -336,11 +336,12 @@ Obj read_obj(const fs::path& path) {
   return obj;
 }
 
-TEST_CASE("cli make: --surface-heights changes the curve between the loops, not its ends", "[cli][make]") {
-  const MakeRun& r = good_run("--stop-after spiral --surface-heights");
-  const MakeRun& plain = good_run("--stop-after spiral");
-  CHECK(r.report["spiral"]["surface_heights"] == true);
-  CHECK(plain.report["spiral"]["surface_heights"] == false);
+TEST_CASE("cli make: --heights changes the curve between the loops, not its ends", "[cli][make]") {
+  const MakeRun& r = good_run("--stop-after spiral --heights surface");
+  const MakeRun& plain = good_run("--stop-after spiral --heights parameter");
+  CHECK(r.report["spiral"]["heights"] == nlohmann::json{"surface", "surface", "surface"});
+  CHECK(plain.report["spiral"]["heights"] == nlohmann::json{"parameter", "parameter", "parameter"});
+  CHECK(good_run("--stop-after spiral").report["spiral"]["heights"] == plain.report["spiral"]["heights"]);
   CHECK(test::read_text(r.out / "spiral.obj") != test::read_text(plain.out / "spiral.obj"));
   CHECK(r.report["spiral"]["passing"] == plain.report["spiral"]["passing"]);
   CHECK(r.report["spiral"]["windings"] == plain.report["spiral"]["windings"]);

@@ -131,7 +131,7 @@ TEST_CASE("spiral: the T gets one connected curve from open end to open end", "[
   const Prepared p = tee(10);
   SpiralOptions so;
   so.width = 0.4;
-  so.surface_heights = true; // the paper's heights squeeze the arms' windings (see below)
+  so.heights = SpiralHeights::surface;
   const Spiral s = make_spiral(p.mesh, p.decomposition, p.param, so);
   const std::size_t n = p.decomposition.cylinders.size();
   REQUIRE(n == 3);
@@ -164,8 +164,9 @@ TEST_CASE("spiral: the T gets one connected curve from open end to open end", "[
   }
   // Connected: no gap larger than a few sample steps (turns run along the open loop).
   CHECK(largest_step(s) < 4 * so.width);
-  // Never closer to itself than half the spacing, away from its own neighbourhood (with the
-  // paper's parameter heights: 0.46 of it, see the next test).
+  // Never closer to itself than half the spacing, away from its own neighbourhood: with the
+  // surface heights (with the paper's parameter heights it comes to 0.46 of it: next test).
+  CHECK(s.heights == std::vector<SpiralHeights>(3, SpiralHeights::surface));
   std::string where;
   const double closest = closest_approach(s, 2 * so.width, &where);
   INFO("closest " << closest << " at " << where << ", spacing " << s.spacing_mean);
@@ -182,7 +183,8 @@ TEST_CASE("spiral: surface heights keep the windings apart where the parameter h
   for (double width : {0.4, 0.25}) {
     SpiralOptions surface, parameter;
     surface.width = parameter.width = width;
-    surface.surface_heights = true;
+    surface.heights = SpiralHeights::surface;
+    parameter.heights = SpiralHeights::parameter;
     const Spiral a = make_spiral(p.mesh, p.decomposition, p.param, surface);
     const Spiral b = make_spiral(p.mesh, p.decomposition, p.param, parameter);
     const double ca = closest_approach(a, 2 * width), cb = closest_approach(b, 2 * width);
@@ -209,7 +211,8 @@ TEST_CASE("spiral: on an isometric tube surface heights are the parameter height
   const Parameterization param = parameterize(tube, d);
   SpiralOptions surface, parameter;
   surface.width = parameter.width = 0.5;
-  surface.surface_heights = true;
+  surface.heights = SpiralHeights::surface;
+  parameter.heights = SpiralHeights::parameter;
   const Spiral a = make_spiral(tube, d, param, surface);
   const Spiral b = make_spiral(tube, d, param, parameter);
   REQUIRE(a.points.size() == b.points.size());
@@ -217,6 +220,8 @@ TEST_CASE("spiral: on an isometric tube surface heights are the parameter height
   for (std::size_t i = 0; i < a.points.size(); ++i) worst = std::max(worst, (a.points[i].position - b.points[i].position).norm());
   INFO("largest move " << worst);
   CHECK(worst < 1e-3 * a.spacing_mean);
+  CHECK(a.heights == std::vector<SpiralHeights>{SpiralHeights::surface});
+  CHECK(b.heights == std::vector<SpiralHeights>{SpiralHeights::parameter});
 }
 
 TEST_CASE("spiral: order, windings and passing points change the curve as documented", "[spiral]") {

@@ -3,8 +3,8 @@
 //
 // In every cylinder's parameter domain (a strip of width l, periodic in x, open loop at the
 // bottom, far loop at the top) the curve is made of straight lines folded by the seam
-// translation (or, on request, straight in x and a height measured on the surface: see
-// SpiralOptions::surface_heights). The first and the last cylinder of the traversal get one line each (open loop to
+// translation (straight in x and either the parameter height or one measured on the surface:
+// see SpiralHeights). The first and the last cylinder of the traversal get one line each (open loop to
 // interface); every other cylinder a Fermat pair: one line from the entry point on its far loop
 // down to its open loop and a parallel one back up to the exit point. The lines are continued
 // across interfaces by the rotation by pi that relates the two copies of an interface, so the
@@ -19,6 +19,22 @@
 #include "zipit/parameterization.hpp"
 
 namespace zipit {
+
+/// What a line is straight in, besides the domain's x.
+enum class SpiralHeights {
+  /// The parameterization's own height y, as in the paper.
+  parameter,
+  /// s = h d_open / (d_open + d_far), d the distance on the surface to the cylinder's open and
+  /// far loop. s equals y on both loops, so the curve meets the loops and crosses the interfaces
+  /// at the same points, and on an isometric tube s = y. Where the parameterization squeezes
+  /// heights (a loop straight in the domain but not equidistant on the surface from the other
+  /// loop, as on the T's arms: 3 radii below the junction, 4 above) adjacent windings stay
+  /// apart: the T's curve comes no closer to itself than 0.64 of the mean spacing instead of
+  /// 0.46. Not the default: the rulings still follow the domain's x columns, which can cross
+  /// such windings obliquely, and the zipped shape can move further from the surface (cow,
+  /// auto k = 6, 25 mm: Hausdorff 4.3% -> 11%; bunny00 2.0% -> 3.5%; the T 1.37% -> 1.22%).
+  surface
+};
 
 struct SpiralOptions {
   /// Target ribbon width: the spacing of adjacent windings on the surface, in mesh units. Used
@@ -35,17 +51,8 @@ struct SpiralOptions {
   /// share several interfaces, the longest is used). Empty: chosen so that every Fermat pair's
   /// two lines are as close to half the cylinder width apart as the interfaces allow.
   std::vector<double> passing;
-  /// Heights in each domain from surface distances: a line is straight in (x, s) with
-  /// s = h d_open / (d_open + d_far), d the distance on the surface to the open and the far
-  /// loop, instead of in the parameterization's own (x, y) as in the paper. s equals y on both
-  /// loops, so the curve meets the loops and crosses the interfaces at the same points, and on
-  /// an isometric tube s = y. Where the parameterization squeezes heights (a loop straight in
-  /// the domain but not equidistant on the surface from the other loop, as on the T's arms)
-  /// adjacent windings stay apart: the T's curve comes no closer to itself than 0.64 of the mean
-  /// spacing instead of 0.46. Off by default: the rulings still follow the domain's x columns,
-  /// which on auto-decomposed meshes then cross the windings obliquely (spacing CV on the cow
-  /// 0.33 -> 0.52, zipped-shape Hausdorff 4.3% -> 11%).
-  bool surface_heights = false;
+  /// The heights each cylinder's lines are straight in (see SpiralHeights).
+  SpiralHeights heights = SpiralHeights::parameter;
   /// Curve samples per unit of parameter x (0: about four per `width`). Samples of all lines of
   /// a cylinder share one x grid, so samples of adjacent windings line up (the rulings).
   double sample_spacing = 0;
@@ -64,7 +71,7 @@ struct SpiralPoint {
   int column = -1;               ///< x grid column in the cylinder (-1 for off-grid end points)
 };
 
-/// One line in a cylinder's unwrapped domain, straight in (x, height) (see surface_heights); its
+/// One line in a cylinder's unwrapped domain, straight in (x, height) (see SpiralHeights); its
 /// ends lie on the loops, where both heights agree, so they are uv.
 struct SpiralLine {
   int cylinder = 0;
@@ -95,7 +102,7 @@ struct Spiral {
   double length = 0;                  ///< total length of the lines in 3D (the zipper)
   std::vector<double> kink_degrees;   ///< per crossing: angle between the 3D tangents there
   double spacing_mean = 0, spacing_cv = 0; ///< over the rulings' 3D lengths
-  bool surface_heights = false;       ///< the heights the lines are straight in, as asked
+  std::vector<SpiralHeights> heights; ///< per cylinder: the heights its lines are straight in
   /// True when the segment from points[i] to points[i + 1] is a turn along an open loop.
   bool is_turn(std::size_t i) const;
 };

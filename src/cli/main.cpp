@@ -313,7 +313,7 @@ int run_make(const zipit::cli::MakeArgs& a) {
   o.spiral.order = a.order;
   o.spiral.windings = a.windings;
   o.spiral.passing = a.passing;
-  o.spiral.surface_heights = a.surface_heights;
+  o.spiral.heights = a.heights == "surface" ? zipit::SpiralHeights::surface : zipit::SpiralHeights::parameter;
   o.param.solver = a.solver == "slim" ? zipit::ParamSolver::slim : zipit::ParamSolver::newton;
   std::tie(o.unfold.bed_width, o.unfold.bed_height) = zipit::cli::parse_bed(a.bed);
   zipit::PreviewOptions preview_options;

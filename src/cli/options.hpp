@@ -55,7 +55,7 @@ struct MakeArgs {
   std::vector<int> order;
   std::vector<double> windings, passing;
   bool quiet = false;
-  bool surface_heights = false;
+  std::string heights = "parameter";
 };
 
 struct Options {
@@ -118,8 +118,9 @@ inline void add_options(CLI::App& app, Options& o) {
   o.make_cmd->add_option("--windings", o.make_args.windings, "windings per cylinder, e.g. 3,4.5,3")->delimiter(',');
   o.make_cmd->add_option("--passing", o.make_args.passing, "where the curve crosses each interface, fractions in [0,1]")
       ->delimiter(',');
-  o.make_cmd->add_flag("--surface-heights", o.make_args.surface_heights,
-                       "space the windings by surface distance to both loops, not by parameter height");
+  o.make_cmd->add_option("--heights", o.make_args.heights,
+                         "parameter (default) or surface: what the lines are straight in besides x")
+      ->check(CLI::IsMember({"parameter", "surface"}));
   o.make_cmd->add_option("--bed", o.make_args.bed, "laser bed WIDTHxHEIGHT in mm (default 600x400)");
   o.make_cmd->add_option("--seam-allowance", o.make_args.seam_allowance, "mm added around every outline (default 0)");
   o.make_cmd->add_option("--solver", o.make_args.solver, "newton (default) or slim")->check(CLI::IsMember({"newton", "slim"}));

@@ -51,6 +51,8 @@ json param_report(const Parameterization& p) {
 }
 
 json spiral_report(const Spiral& s) {
+  std::vector<std::string> heights;
+  for (SpiralHeights h : s.heights) heights.push_back(h == SpiralHeights::surface ? "surface" : "parameter");
   return json{{"length_mm", s.length},
               {"windings", s.windings},
               {"spacing_mean_mm", s.spacing_mean},
@@ -59,7 +61,7 @@ json spiral_report(const Spiral& s) {
               {"kink_degrees", s.kink_degrees},
               {"samples", s.points.size()},
               {"lines", s.lines.size()},
-              {"surface_heights", s.surface_heights}};
+              {"heights", heights}};
 }
 
 namespace {
