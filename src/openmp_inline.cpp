@@ -4,7 +4,10 @@
 #include <cstdio>
 #include <cstdlib>
 
+#if defined(ZIPIT_INLINE_OPENMP_REGIONS) && defined(__GLIBC__)
+#define ZIPIT_DEFINE_GOMP_PARALLEL 1
 #include <dlfcn.h>
+#endif
 
 // Debian's CHOLMOD wraps every supernode's update in `#pragma omp parallel for ... if (...)`.
 // Even when such a region runs on one thread (the `if` fails, or regions are inactive), libgomp
@@ -22,10 +25,11 @@
 
 namespace {
 
-using ParallelEntry = void (*)(void (*)(void*), void*, unsigned, unsigned);
-
 thread_local bool inline_regions = false;
 std::atomic<std::size_t> inlined{0};
+
+#ifdef ZIPIT_DEFINE_GOMP_PARALLEL
+using ParallelEntry = void (*)(void (*)(void*), void*, unsigned, unsigned);
 
 ParallelEntry runtime_parallel() {
   static const ParallelEntry entry = [] {
@@ -41,9 +45,11 @@ int openmp_level() {
   return level ? level() : 0;
 }
 
+#endif
+
 } // namespace
 
-#ifdef ZIPIT_INLINE_OPENMP_REGIONS
+#ifdef ZIPIT_DEFINE_GOMP_PARALLEL
 extern "C" void GOMP_parallel(void (*body)(void*), void* data, unsigned num_threads, unsigned flags) {
   if (inline_regions && openmp_level() == 0) {
     inlined.fetch_add(1, std::memory_order_relaxed);
@@ -67,7 +73,7 @@ InlineOpenMPRegions::~InlineOpenMPRegions() { inline_regions = previous_; }
 std::size_t inlined_openmp_regions() { return inlined.load(std::memory_order_relaxed); }
 
 bool openmp_inlining_built() {
-#ifdef ZIPIT_INLINE_OPENMP_REGIONS
+#ifdef ZIPIT_DEFINE_GOMP_PARALLEL
   return true;
 #else
   return false;
