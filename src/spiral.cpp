@@ -407,82 +407,75 @@ Spiral make_spiral(const Mesh& mesh, const Decomposition& d, const Parameterizat
     locators[std::size_t(c)] = std::make_unique<detail::UvLocator>(d.cylinders[std::size_t(c)].cut.mesh,
                                                                   param.cylinders[std::size_t(c)].uv, l[std::size_t(c)]);
   }
-  // Lifting every line's samples, each cylinder in the heights `surface` says.
   std::vector<std::unique_ptr<HeightWarp>> warps(static_cast<std::size_t>(n));
-  auto sample = [&](const std::vector<char>& surface) {
-    sp.points.clear();
-    sp.rulings.clear();
+  if (options.heights == SpiralHeights::surface) {
     for (int c = 0; c < n; ++c) {
-      if (surface[std::size_t(c)] && !warps[std::size_t(c)]) {
-        warps[std::size_t(c)] = std::make_unique<HeightWarp>(d.cylinders[std::size_t(c)], param.cylinders[std::size_t(c)],
-                                                              *locators[std::size_t(c)], sp.grid_step[std::size_t(c)],
-                                                              columns[std::size_t(c)]);
-      }
+      warps[std::size_t(c)] = std::make_unique<HeightWarp>(d.cylinders[std::size_t(c)], param.cylinders[std::size_t(c)],
+                                                            *locators[std::size_t(c)], sp.grid_step[std::size_t(c)],
+                                                            columns[std::size_t(c)]);
     }
-    auto add_point = [&](int line_index, Eigen::Vector2d unwrapped, int column) {
-      const SpiralLine& ln = sp.lines[std::size_t(line_index)];
-      if (column >= 0 && surface[std::size_t(ln.cylinder)]) {
-        unwrapped.y() = warps[std::size_t(ln.cylinder)]->parameter_height(column, unwrapped.y());
-      }
-      const auto where = locators[std::size_t(ln.cylinder)]->locate(unwrapped);
-      if (!where) {
-        throw std::logic_error("spiral: a curve point left the domain of cylinder " + std::to_string(ln.cylinder));
-      }
-      SpiralPoint p;
-      p.cylinder = ln.cylinder;
-      p.line = line_index;
-      p.uv = where->uv;
-      p.position = where->position;
-      p.column = column;
-      sp.points.push_back(p);
-    };
-    for (std::size_t li = 0; li < sp.lines.size(); ++li) {
-      SpiralLine& ln = sp.lines[li];
-      const int c = ln.cylinder;
-      const double step = sp.grid_step[std::size_t(c)];
-      const int m = columns[std::size_t(c)];
-      const bool shared_start = li > 0 && sp.lines[li - 1].cylinder != c; // crossing point, already added
-      ln.first = shared_start ? sp.points.size() - 1 : sp.points.size();
-      if (!shared_start) add_point(int(li), ln.start, -1);
-      const double x0 = ln.start.x(), x1 = ln.end.x();
-      const double dir = x1 > x0 ? 1 : -1;
-      const double eps = 1e-9 * step;
-      // Grid columns strictly inside the line, in its direction.
-      long j = dir > 0 ? long(std::floor((x0 + eps) / step)) + 1 : long(std::ceil((x0 - eps) / step)) - 1;
-      for (;; j += long(dir)) {
-        const double x = double(j) * step;
-        if (dir * (x1 - x) <= eps) break;
-        const double t = (x - x0) / (x1 - x0);
-        const Eigen::Vector2d q = ln.start + t * (ln.end - ln.start);
-        add_point(int(li), q, int(((j % m) + m) % m));
-      }
-      add_point(int(li), ln.end, -1);
-      ln.last = sp.points.size() - 1;
+  }
+  sp.heights = options.heights;
+  auto add_point = [&](int line_index, Eigen::Vector2d unwrapped, int column) {
+    const SpiralLine& ln = sp.lines[std::size_t(line_index)];
+    if (column >= 0 && warps[std::size_t(ln.cylinder)]) {
+      unwrapped.y() = warps[std::size_t(ln.cylinder)]->parameter_height(column, unwrapped.y());
     }
-    // Arc length in 3D, turns excluded (they run along an open loop and are not zipped).
-    for (std::size_t i = 1; i < sp.points.size(); ++i) {
-      const double seg = sp.is_turn(i - 1) ? 0 : (sp.points[i].position - sp.points[i - 1].position).norm();
-      sp.points[i].arc_length = sp.points[i - 1].arc_length + seg;
+    const auto where = locators[std::size_t(ln.cylinder)]->locate(unwrapped);
+    if (!where) {
+      throw std::logic_error("spiral: a curve point left the domain of cylinder " + std::to_string(ln.cylinder));
     }
-    sp.length = sp.points.empty() ? 0 : sp.points.back().arc_length;
-
-    // Rulings: vertically adjacent samples of one column.
-    for (int c = 0; c < n; ++c) {
-      std::map<int, std::vector<std::pair<double, std::size_t>>> by_column;
-      for (std::size_t i = 0; i < sp.points.size(); ++i) {
-        if (sp.points[i].cylinder == c && sp.points[i].column >= 0) {
-          by_column[sp.points[i].column].push_back({sp.points[i].uv.y(), i});
-        }
-      }
-      for (auto& [col, pts] : by_column) {
-        std::sort(pts.begin(), pts.end());
-        for (std::size_t k = 1; k < pts.size(); ++k) sp.rulings.push_back({pts[k - 1].second, pts[k].second});
-      }
-    }
+    SpiralPoint p;
+    p.cylinder = ln.cylinder;
+    p.line = line_index;
+    p.uv = where->uv;
+    p.position = where->position;
+    p.column = column;
+    sp.points.push_back(p);
   };
-  const std::vector<char> surface(static_cast<std::size_t>(n), options.heights == SpiralHeights::surface);
-  sample(surface);
-  for (int c = 0; c < n; ++c) sp.heights.push_back(surface[std::size_t(c)] ? SpiralHeights::surface : SpiralHeights::parameter);
+  for (std::size_t li = 0; li < sp.lines.size(); ++li) {
+    SpiralLine& ln = sp.lines[li];
+    const int c = ln.cylinder;
+    const double step = sp.grid_step[std::size_t(c)];
+    const int m = columns[std::size_t(c)];
+    const bool shared_start = li > 0 && sp.lines[li - 1].cylinder != c; // crossing point, already added
+    ln.first = shared_start ? sp.points.size() - 1 : sp.points.size();
+    if (!shared_start) add_point(int(li), ln.start, -1);
+    const double x0 = ln.start.x(), x1 = ln.end.x();
+    const double dir = x1 > x0 ? 1 : -1;
+    const double eps = 1e-9 * step;
+    // Grid columns strictly inside the line, in its direction.
+    long j = dir > 0 ? long(std::floor((x0 + eps) / step)) + 1 : long(std::ceil((x0 - eps) / step)) - 1;
+    for (;; j += long(dir)) {
+      const double x = double(j) * step;
+      if (dir * (x1 - x) <= eps) break;
+      const double t = (x - x0) / (x1 - x0);
+      const Eigen::Vector2d q = ln.start + t * (ln.end - ln.start);
+      add_point(int(li), q, int(((j % m) + m) % m));
+    }
+    add_point(int(li), ln.end, -1);
+    ln.last = sp.points.size() - 1;
+  }
+  // Arc length in 3D, turns excluded (they run along an open loop and are not zipped).
+  for (std::size_t i = 1; i < sp.points.size(); ++i) {
+    const double seg = sp.is_turn(i - 1) ? 0 : (sp.points[i].position - sp.points[i - 1].position).norm();
+    sp.points[i].arc_length = sp.points[i - 1].arc_length + seg;
+  }
+  sp.length = sp.points.empty() ? 0 : sp.points.back().arc_length;
+
+  // Rulings: vertically adjacent samples of one column.
+  for (int c = 0; c < n; ++c) {
+    std::map<int, std::vector<std::pair<double, std::size_t>>> by_column;
+    for (std::size_t i = 0; i < sp.points.size(); ++i) {
+      if (sp.points[i].cylinder == c && sp.points[i].column >= 0) {
+        by_column[sp.points[i].column].push_back({sp.points[i].uv.y(), i});
+      }
+    }
+    for (auto& [col, pts] : by_column) {
+      std::sort(pts.begin(), pts.end());
+      for (std::size_t k = 1; k < pts.size(); ++k) sp.rulings.push_back({pts[k - 1].second, pts[k].second});
+    }
+  }
   std::vector<double> lengths;
   for (const auto& r : sp.rulings) lengths.push_back((sp.points[r.upper].position - sp.points[r.lower].position).norm());
   detail::mean_and_cv(lengths, sp.spacing_mean, sp.spacing_cv);

@@ -339,8 +339,8 @@ Obj read_obj(const fs::path& path) {
 TEST_CASE("cli make: --heights changes the curve between the loops, not its ends", "[cli][make]") {
   const MakeRun& r = good_run("--stop-after spiral --heights surface");
   const MakeRun& plain = good_run("--stop-after spiral --heights parameter");
-  CHECK(r.report["spiral"]["heights"] == nlohmann::json{"surface", "surface", "surface"});
-  CHECK(plain.report["spiral"]["heights"] == nlohmann::json{"parameter", "parameter", "parameter"});
+  CHECK(r.report["spiral"]["heights"] == "surface");
+  CHECK(plain.report["spiral"]["heights"] == "parameter");
   CHECK(good_run("--stop-after spiral").report["spiral"]["heights"] == plain.report["spiral"]["heights"]);
   CHECK(test::read_text(r.out / "spiral.obj") != test::read_text(plain.out / "spiral.obj"));
   CHECK(r.report["spiral"]["passing"] == plain.report["spiral"]["passing"]);

@@ -166,7 +166,7 @@ TEST_CASE("spiral: the T gets one connected curve from open end to open end", "[
   CHECK(largest_step(s) < 4 * so.width);
   // Never closer to itself than half the spacing, away from its own neighbourhood: with the
   // surface heights (with the paper's parameter heights it comes to 0.46 of it: next test).
-  CHECK(s.heights == std::vector<SpiralHeights>(3, SpiralHeights::surface));
+  CHECK(s.heights == SpiralHeights::surface);
   std::string where;
   const double closest = closest_approach(s, 2 * so.width, &where);
   INFO("closest " << closest << " at " << where << ", spacing " << s.spacing_mean);
@@ -220,8 +220,8 @@ TEST_CASE("spiral: on an isometric tube surface heights are the parameter height
   for (std::size_t i = 0; i < a.points.size(); ++i) worst = std::max(worst, (a.points[i].position - b.points[i].position).norm());
   INFO("largest move " << worst);
   CHECK(worst < 1e-3 * a.spacing_mean);
-  CHECK(a.heights == std::vector<SpiralHeights>{SpiralHeights::surface});
-  CHECK(b.heights == std::vector<SpiralHeights>{SpiralHeights::parameter});
+  CHECK(a.heights == SpiralHeights::surface);
+  CHECK(b.heights == SpiralHeights::parameter);
 }
 
 TEST_CASE("spiral: order, windings and passing points change the curve as documented", "[spiral]") {

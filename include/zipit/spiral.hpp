@@ -102,7 +102,7 @@ struct Spiral {
   double length = 0;                  ///< total length of the lines in 3D (the zipper)
   std::vector<double> kink_degrees;   ///< per crossing: angle between the 3D tangents there
   double spacing_mean = 0, spacing_cv = 0; ///< over the rulings' 3D lengths
-  std::vector<SpiralHeights> heights; ///< per cylinder: the heights its lines are straight in
+  SpiralHeights heights = SpiralHeights::parameter; ///< what the lines are straight in, as asked
   /// True when the segment from points[i] to points[i + 1] is a turn along an open loop.
   bool is_turn(std::size_t i) const;
 };

@@ -51,8 +51,6 @@ json param_report(const Parameterization& p) {
 }
 
 json spiral_report(const Spiral& s) {
-  std::vector<std::string> heights;
-  for (SpiralHeights h : s.heights) heights.push_back(h == SpiralHeights::surface ? "surface" : "parameter");
   return json{{"length_mm", s.length},
               {"windings", s.windings},
               {"spacing_mean_mm", s.spacing_mean},
@@ -61,7 +59,7 @@ json spiral_report(const Spiral& s) {
               {"kink_degrees", s.kink_degrees},
               {"samples", s.points.size()},
               {"lines", s.lines.size()},
-              {"heights", heights}};
+              {"heights", s.heights == SpiralHeights::surface ? "surface" : "parameter"}};
 }
 
 namespace {

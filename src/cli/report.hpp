@@ -26,7 +26,7 @@ nlohmann::json decomposition_report(const Decomposition& decomposition, const st
 nlohmann::json param_report(const Parameterization& param);
 
 /// "spiral": length_mm, windings (per cylinder), spacing_mean_mm, spacing_cv, passing, kink_degrees,
-/// samples, lines, heights (per cylinder: "parameter" or "surface").
+/// samples, lines, heights ("parameter" or "surface").
 nlohmann::json spiral_report(const Spiral& spiral);
 
 /// "ribbon", "unfold" and "zipper" sections of a whole run (see ARCHITECTURE.md).
