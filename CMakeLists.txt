@@ -64,14 +64,15 @@ if(ZIPIT_WITH_CHOLMOD)
     target_compile_definitions(zipit PRIVATE ZIPIT_HAVE_CHOLMOD)
     target_include_directories(zipit PRIVATE ${ZIPIT_CHOLMOD_INCLUDE_DIR})
     target_link_libraries(zipit PRIVATE ${ZIPIT_CHOLMOD_LIBRARY} ${CMAKE_DL_LIBS})
-    # Debian's CHOLMOD opens an OpenMP region (and with it a futex system call) for every
-    # supernode; zipit runs those regions as plain calls while it factorizes (openmp_inline.cpp).
     # UMFPACK (same SuiteSparse package) for the start's unsymmetric mean value systems.
     find_library(ZIPIT_UMFPACK_LIBRARY umfpack)
     if(ZIPIT_UMFPACK_LIBRARY)
       target_compile_definitions(zipit PRIVATE ZIPIT_HAVE_UMFPACK)
       target_link_libraries(zipit PRIVATE ${ZIPIT_UMFPACK_LIBRARY})
     endif()
+    # Debian's CHOLMOD opens an OpenMP region (and with it a futex system call) for every
+    # supernode; zipit runs those regions as plain calls while it factorizes (openmp_inline.cpp,
+    # glibc only).
     option(ZIPIT_INLINE_OPENMP_REGIONS "Run CHOLMOD's OpenMP regions inline on the calling thread" ON)
     if(ZIPIT_INLINE_OPENMP_REGIONS)
       target_compile_definitions(zipit PRIVATE ZIPIT_INLINE_OPENMP_REGIONS)

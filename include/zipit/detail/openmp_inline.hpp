@@ -22,8 +22,8 @@ private:
 /// How many regions have run inline so far, process-wide (for tests and benchmarks).
 std::size_t inlined_openmp_regions();
 
-/// Whether this build defines the inlining entry point (CHOLMOD found and the CMake option
-/// ZIPIT_INLINE_OPENMP_REGIONS on). Without it, InlineOpenMPRegions changes nothing.
+/// Whether this build defines the inlining entry point (CHOLMOD found, the CMake option
+/// ZIPIT_INLINE_OPENMP_REGIONS on, and glibc). Without it, InlineOpenMPRegions changes nothing.
 bool openmp_inlining_built();
 
 } // namespace zipit::detail
