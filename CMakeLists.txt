@@ -17,33 +17,43 @@ include(cmake/ZipitCompiler.cmake)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)
 
-add_library(zipit
-  src/error.cpp
-  src/allocator.cpp
-  src/atomic_file.cpp
-  src/mesh_build.cpp
-  src/mesh_io.cpp
-  src/eigen_adapters.cpp
-  src/topology.cpp
-  src/shapes.cpp
-  src/labels.cpp
-  src/segmentation_view.cpp
-  src/decomposition.cpp
-  src/auto_decompose.cpp
-  src/constraints.cpp
-  src/symmetric_dirichlet.cpp
-  src/parameterization.cpp
-  src/openmp_inline.cpp
-  src/param_view.cpp
-  src/cut_plan.cpp
-  src/preview.cpp
-  src/uv_locator.cpp
-  src/spiral.cpp
-  src/ribbon.cpp
-  src/unfold.cpp
-  src/fabrication.cpp
-  src/pipeline.cpp
-)
+# One library per stage (docs/architecture.md): each links only the stages below it, and
+# zipit::zipit (the pipeline) links them all. The include folders mirror the targets.
+function(zipit_module name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
+  add_library(zipit_${name} ${ARG_SOURCES})
+  add_library(zipit::${name} ALIAS zipit_${name})
+  target_compile_features(zipit_${name} PUBLIC cxx_std_17)
+  set_target_properties(zipit_${name} PROPERTIES CXX_EXTENSIONS OFF POSITION_INDEPENDENT_CODE ON
+                        EXPORT_NAME ${name} OUTPUT_NAME zipit_${name} VERSION ${PROJECT_VERSION})
+  target_include_directories(zipit_${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(zipit_${name} PUBLIC ${ARG_DEPENDS})
+  zipit_target_warnings(zipit_${name})
+  set_property(GLOBAL APPEND PROPERTY ZIPIT_MODULES zipit_${name})
+endfunction()
+
+zipit_module(mesh DEPENDS Eigen3::Eigen CGAL::CGAL SOURCES
+  src/mesh/error.cpp src/mesh/allocator.cpp src/mesh/atomic_file.cpp src/mesh/mesh_build.cpp
+  src/mesh/mesh_io.cpp src/mesh/eigen_adapters.cpp src/mesh/topology.cpp src/mesh/shapes.cpp)
+zipit_module(decompose DEPENDS zipit::mesh SOURCES
+  src/decompose/labels.cpp src/decompose/segmentation_view.cpp src/decompose/decomposition.cpp
+  src/decompose/auto_decompose.cpp)
+zipit_module(param DEPENDS zipit::decompose SOURCES
+  src/param/constraints.cpp src/param/symmetric_dirichlet.cpp src/param/parameterization.cpp
+  src/param/openmp_inline.cpp)
+zipit_module(spiral DEPENDS zipit::param SOURCES
+  src/spiral/uv_locator.cpp src/spiral/spiral.cpp)
+zipit_module(ribbon DEPENDS zipit::spiral SOURCES
+  src/ribbon/ribbon.cpp src/ribbon/ribbon_boundary.cpp)
+zipit_module(unfold DEPENDS zipit::ribbon SOURCES
+  src/unfold/unfold.cpp)
+zipit_module(plan DEPENDS zipit::unfold SOURCES
+  src/plan/param_view.cpp src/plan/cut_plan.cpp src/plan/preview.cpp src/plan/fabrication.cpp)
+
+# zipit::zipit: the whole method behind one call (pipeline.hpp), and every stage with it.
+add_library(zipit src/pipeline/pipeline.cpp)
 add_library(zipit::zipit ALIAS zipit)
 target_compile_features(zipit PUBLIC cxx_std_17)
 set_target_properties(zipit PROPERTIES CXX_EXTENSIONS OFF POSITION_INDEPENDENT_CODE ON
@@ -51,7 +61,8 @@ set_target_properties(zipit PROPERTIES CXX_EXTENSIONS OFF POSITION_INDEPENDENT_C
 target_include_directories(zipit PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(zipit PUBLIC Eigen3::Eigen CGAL::CGAL)
+target_link_libraries(zipit PUBLIC zipit::plan)
+zipit_target_warnings(zipit)
 
 # SuiteSparse CHOLMOD, when found, factorizes the parameterization's Hessians faster than
 # Eigen's simplicial LDLT; the report says which one ran.
@@ -61,27 +72,31 @@ if(ZIPIT_WITH_CHOLMOD)
   find_library(ZIPIT_CHOLMOD_LIBRARY cholmod)
   if(ZIPIT_CHOLMOD_INCLUDE_DIR AND ZIPIT_CHOLMOD_LIBRARY)
     message(STATUS "zipit: using CHOLMOD (${ZIPIT_CHOLMOD_LIBRARY})")
-    target_compile_definitions(zipit PRIVATE ZIPIT_HAVE_CHOLMOD)
-    target_include_directories(zipit PRIVATE ${ZIPIT_CHOLMOD_INCLUDE_DIR})
-    target_link_libraries(zipit PRIVATE ${ZIPIT_CHOLMOD_LIBRARY} ${CMAKE_DL_LIBS})
+    target_compile_definitions(zipit_param PRIVATE ZIPIT_HAVE_CHOLMOD)
+    target_include_directories(zipit_param PRIVATE ${ZIPIT_CHOLMOD_INCLUDE_DIR})
+    target_link_libraries(zipit_param PRIVATE ${ZIPIT_CHOLMOD_LIBRARY} ${CMAKE_DL_LIBS})
     # UMFPACK (same SuiteSparse package) for the start's unsymmetric mean value systems.
     find_library(ZIPIT_UMFPACK_LIBRARY umfpack)
     if(ZIPIT_UMFPACK_LIBRARY)
-      target_compile_definitions(zipit PRIVATE ZIPIT_HAVE_UMFPACK)
-      target_link_libraries(zipit PRIVATE ${ZIPIT_UMFPACK_LIBRARY})
-    endif()
-    # Debian's CHOLMOD opens an OpenMP region (and with it a futex system call) for every
-    # supernode; zipit runs those regions as plain calls while it factorizes (openmp_inline.cpp,
-    # glibc only).
-    option(ZIPIT_INLINE_OPENMP_REGIONS "Run CHOLMOD's OpenMP regions inline on the calling thread" ON)
-    if(ZIPIT_INLINE_OPENMP_REGIONS)
-      target_compile_definitions(zipit PRIVATE ZIPIT_INLINE_OPENMP_REGIONS)
+      target_compile_definitions(zipit_param PRIVATE ZIPIT_HAVE_UMFPACK)
+      target_link_libraries(zipit_param PRIVATE ${ZIPIT_UMFPACK_LIBRARY})
     endif()
   else()
     message(STATUS "zipit: CHOLMOD not found, using Eigen's SimplicialLDLT")
   endif()
 endif()
-zipit_target_warnings(zipit)
+
+# Debian's CHOLMOD opens an OpenMP region (and with it a futex system call) for every
+# supernode. zipit's own programs (the CLI, tests, benchmarks) link zipit_openmp_hook, which
+# runs those regions as plain calls while zipit factorizes (glibc only). The installed
+# libraries never contain it: a library must not redefine its host's GOMP_parallel.
+option(ZIPIT_INLINE_OPENMP_REGIONS "zipit's own programs run CHOLMOD's OpenMP regions inline" ON)
+add_library(zipit_openmp_hook OBJECT src/param/openmp_inline_hook.cpp)
+target_link_libraries(zipit_openmp_hook PRIVATE zipit::param ${CMAKE_DL_LIBS})
+if(ZIPIT_INLINE_OPENMP_REGIONS AND ZIPIT_CHOLMOD_LIBRARY)
+  target_compile_definitions(zipit_openmp_hook PRIVATE ZIPIT_INLINE_OPENMP_REGIONS)
+endif()
+zipit_target_warnings(zipit_openmp_hook)
 
 if(ZIPIT_BUILD_CLI)
   add_subdirectory(src/cli)

@@ -23,7 +23,7 @@
 
 #include "bench_util.hpp"
 #include "zipit/zipit.hpp"
-#include "zipit/symmetric_dirichlet.hpp"
+#include "zipit/param/symmetric_dirichlet.hpp"
 
 namespace {
 

@@ -1,10 +1,13 @@
 # Install rules and the exported CMake package: downstream projects call
-#   find_package(zipit CONFIG REQUIRED)  and link  zipit::zipit.
+#   find_package(zipit CONFIG REQUIRED)  and link  zipit::zipit  (everything) or single stages:
+#   zipit::mesh, zipit::decompose, zipit::param, zipit::spiral, zipit::ribbon, zipit::unfold,
+#   zipit::plan. zipit_openmp_hook is not installed (see the top-level CMakeLists.txt).
 include(CMakePackageConfigHelpers)
 
 set(ZIPIT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/zipit)
 
-install(TARGETS zipit EXPORT zipitTargets
+get_property(zipit_modules GLOBAL PROPERTY ZIPIT_MODULES)
+install(TARGETS ${zipit_modules} zipit EXPORT zipitTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}

@@ -24,10 +24,10 @@ function(zipit_fuzzer name)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
 endfunction()
 
-zipit_fuzzer(fuzz_labels ${root}/src/labels.cpp ${root}/src/error.cpp ${root}/src/atomic_file.cpp)
-zipit_fuzzer(fuzz_mesh ${root}/src/mesh_io.cpp ${root}/src/mesh_build.cpp ${root}/src/error.cpp
-             ${root}/src/atomic_file.cpp)
-zipit_fuzzer(fuzz_cli_options ${root}/src/error.cpp)
+zipit_fuzzer(fuzz_labels ${root}/src/decompose/labels.cpp ${root}/src/mesh/error.cpp ${root}/src/mesh/atomic_file.cpp)
+zipit_fuzzer(fuzz_mesh ${root}/src/mesh/mesh_io.cpp ${root}/src/mesh/mesh_build.cpp ${root}/src/mesh/error.cpp
+             ${root}/src/mesh/atomic_file.cpp)
+zipit_fuzzer(fuzz_cli_options ${root}/src/mesh/error.cpp)
 if(TARGET CLI11::CLI11)
   target_link_libraries(fuzz_cli_options PRIVATE CLI11::CLI11)
 endif()

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "../src/cli/options.hpp"
-#include "zipit/error.hpp"
+#include "zipit/mesh/error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   // Arguments are separated by NUL bytes.

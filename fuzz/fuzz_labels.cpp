@@ -5,8 +5,8 @@
 #include <sstream>
 #include <string>
 
-#include "zipit/error.hpp"
-#include "zipit/labels.hpp"
+#include "zipit/mesh/error.hpp"
+#include "zipit/decompose/labels.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;

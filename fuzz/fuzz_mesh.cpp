@@ -8,8 +8,8 @@
 #include <string>
 #include <unistd.h>
 
-#include "zipit/error.hpp"
-#include "zipit/mesh_io.hpp"
+#include "zipit/mesh/error.hpp"
+#include "zipit/mesh/mesh_io.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;

@@ -27,7 +27,7 @@ add_executable(zipit_tests
   test_allocator.cpp
   test_openmp_inline.cpp
 )
-target_link_libraries(zipit_tests PRIVATE zipit::zipit Catch2::Catch2)
+target_link_libraries(zipit_tests PRIVATE zipit::zipit zipit_openmp_hook Catch2::Catch2)
 target_compile_definitions(zipit_tests PRIVATE ZIPIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 zipit_target_warnings(zipit_tests)
 if(TARGET zipit_cli)

@@ -4,8 +4,8 @@
 
 #include <set>
 
-#include "zipit/decomposition.hpp"
-#include "zipit/topology.hpp"
+#include "zipit/decompose/decomposition.hpp"
+#include "zipit/mesh/topology.hpp"
 
 namespace zipit::test {
 

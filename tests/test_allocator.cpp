@@ -7,7 +7,7 @@
 #include <malloc.h>
 #endif
 
-#include "zipit/allocator.hpp"
+#include "zipit/mesh/allocator.hpp"
 
 TEST_CASE("keep_freed_memory: a freed 64 MiB block stays in the heap for the next one", "[allocator]") {
 #if !defined(__GLIBC__) || defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)

@@ -2,10 +2,10 @@
 
 #include "decomposition_checks.hpp"
 #include "test_support.hpp"
-#include "zipit/auto_decompose.hpp"
-#include "zipit/error.hpp"
-#include "zipit/mesh_io.hpp"
-#include "zipit/shapes.hpp"
+#include "zipit/decompose/auto_decompose.hpp"
+#include "zipit/mesh/error.hpp"
+#include "zipit/mesh/mesh_io.hpp"
+#include "zipit/mesh/shapes.hpp"
 
 using namespace zipit;
 using Catch::Matchers::Contains;

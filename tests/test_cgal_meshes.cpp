@@ -4,8 +4,8 @@
 #include <fstream>
 
 #include "test_support.hpp"
-#include "zipit/mesh_io.hpp"
-#include "zipit/topology.hpp"
+#include "zipit/mesh/mesh_io.hpp"
+#include "zipit/mesh/topology.hpp"
 
 using namespace zipit;
 

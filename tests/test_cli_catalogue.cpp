@@ -17,8 +17,8 @@
 
 #include "cli_support.hpp"
 #include "test_support.hpp"
-#include "zipit/mesh_io.hpp"
-#include "zipit/shapes.hpp"
+#include "zipit/mesh/mesh_io.hpp"
+#include "zipit/mesh/shapes.hpp"
 
 #ifdef ZIPIT_CLI_PATH
 

@@ -10,9 +10,9 @@
 
 #include "cli_support.hpp"
 #include "test_support.hpp"
-#include "zipit/labels.hpp"
-#include "zipit/mesh_io.hpp"
-#include "zipit/shapes.hpp"
+#include "zipit/decompose/labels.hpp"
+#include "zipit/mesh/mesh_io.hpp"
+#include "zipit/mesh/shapes.hpp"
 
 #ifdef ZIPIT_CLI_PATH // the program is built (ZIPIT_BUILD_CLI)
 

@@ -11,8 +11,8 @@
 #include <CGAL/Polygon_2.h>
 
 #include "test_support.hpp"
-#include "zipit/cut_plan.hpp"
-#include "zipit/error.hpp"
+#include "zipit/plan/cut_plan.hpp"
+#include "zipit/mesh/error.hpp"
 #include "dxf_reader.hpp"
 
 using namespace zipit;

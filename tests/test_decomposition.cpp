@@ -4,12 +4,12 @@
 
 #include "decomposition_checks.hpp"
 #include "test_support.hpp"
-#include "zipit/decomposition.hpp"
-#include "zipit/eigen_adapters.hpp"
-#include "zipit/error.hpp"
-#include "zipit/labels.hpp"
-#include "zipit/mesh_io.hpp"
-#include "zipit/shapes.hpp"
+#include "zipit/decompose/decomposition.hpp"
+#include "zipit/mesh/eigen_adapters.hpp"
+#include "zipit/mesh/error.hpp"
+#include "zipit/decompose/labels.hpp"
+#include "zipit/mesh/mesh_io.hpp"
+#include "zipit/mesh/shapes.hpp"
 
 using namespace zipit;
 using Catch::Matchers::Contains;

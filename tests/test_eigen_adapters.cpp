@@ -1,8 +1,8 @@
 #include <catch2/catch.hpp>
 
-#include "zipit/eigen_adapters.hpp"
-#include "zipit/error.hpp"
-#include "zipit/shapes.hpp"
+#include "zipit/mesh/eigen_adapters.hpp"
+#include "zipit/mesh/error.hpp"
+#include "zipit/mesh/shapes.hpp"
 
 using namespace zipit;
 using Catch::Matchers::Contains;

@@ -3,9 +3,9 @@
 #include <sstream>
 
 #include "test_support.hpp"
-#include "zipit/error.hpp"
-#include "zipit/labels.hpp"
-#include "zipit/shapes.hpp"
+#include "zipit/mesh/error.hpp"
+#include "zipit/decompose/labels.hpp"
+#include "zipit/mesh/shapes.hpp"
 
 using namespace zipit;
 using Catch::Matchers::Contains;

@@ -2,9 +2,9 @@
 
 #include <limits>
 
-#include "zipit/error.hpp"
-#include "zipit/mesh_build.hpp"
-#include "zipit/topology.hpp"
+#include "zipit/mesh/error.hpp"
+#include "zipit/mesh/mesh_build.hpp"
+#include "zipit/mesh/topology.hpp"
 
 using namespace zipit;
 using Catch::Matchers::Contains;

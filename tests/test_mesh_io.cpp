@@ -1,10 +1,10 @@
 #include <catch2/catch.hpp>
 
 #include "test_support.hpp"
-#include "zipit/error.hpp"
-#include "zipit/mesh_io.hpp"
-#include "zipit/shapes.hpp"
-#include "zipit/topology.hpp"
+#include "zipit/mesh/error.hpp"
+#include "zipit/mesh/mesh_io.hpp"
+#include "zipit/mesh/shapes.hpp"
+#include "zipit/mesh/topology.hpp"
 
 using namespace zipit;
 using Catch::Matchers::Contains;

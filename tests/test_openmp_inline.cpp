@@ -2,9 +2,9 @@
 
 #include <atomic>
 
-#include "zipit/detail/openmp_inline.hpp"
-#include "zipit/parameterization.hpp"
-#include "zipit/shapes.hpp"
+#include "zipit/param/detail/openmp_inline.hpp"
+#include "zipit/param/parameterization.hpp"
+#include "zipit/mesh/shapes.hpp"
 
 // libgomp's entry point for `#pragma omp parallel`, which zipit defines when it inlines regions.
 extern "C" void GOMP_parallel(void (*body)(void*), void* data, unsigned num_threads, unsigned flags);

@@ -9,10 +9,10 @@
 #include <vector>
 
 #include "test_support.hpp"
-#include "zipit/decomposition.hpp"
-#include "zipit/error.hpp"
-#include "zipit/param_view.hpp"
-#include "zipit/shapes.hpp"
+#include "zipit/decompose/decomposition.hpp"
+#include "zipit/mesh/error.hpp"
+#include "zipit/plan/param_view.hpp"
+#include "zipit/mesh/shapes.hpp"
 
 using namespace zipit;
 using test::count;

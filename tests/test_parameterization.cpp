@@ -7,15 +7,15 @@
 #include <Eigen/SparseQR>
 
 #include "test_support.hpp"
-#include "zipit/auto_decompose.hpp"
-#include "zipit/constraints.hpp"
-#include "zipit/decomposition.hpp"
-#include "zipit/detail/symmetric_dirichlet_kernel.hpp"
-#include "zipit/error.hpp"
-#include "zipit/mesh_io.hpp"
-#include "zipit/parameterization.hpp"
-#include "zipit/shapes.hpp"
-#include "zipit/symmetric_dirichlet.hpp"
+#include "zipit/decompose/auto_decompose.hpp"
+#include "zipit/param/constraints.hpp"
+#include "zipit/decompose/decomposition.hpp"
+#include "zipit/param/detail/symmetric_dirichlet_kernel.hpp"
+#include "zipit/mesh/error.hpp"
+#include "zipit/mesh/mesh_io.hpp"
+#include "zipit/param/parameterization.hpp"
+#include "zipit/mesh/shapes.hpp"
+#include "zipit/param/symmetric_dirichlet.hpp"
 
 using namespace zipit;
 constexpr double pi = 3.14159265358979323846;

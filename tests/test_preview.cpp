@@ -7,8 +7,8 @@
 #include <Eigen/Geometry>
 
 #include "test_support.hpp"
-#include "zipit/error.hpp"
-#include "zipit/preview.hpp"
+#include "zipit/mesh/error.hpp"
+#include "zipit/plan/preview.hpp"
 
 using namespace zipit;
 using Eigen::Vector2d;

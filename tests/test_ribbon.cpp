@@ -5,13 +5,14 @@
 #include <cmath>
 #include <map>
 
-#include "zipit/decomposition.hpp"
-#include "zipit/error.hpp"
-#include "zipit/parameterization.hpp"
-#include "zipit/ribbon.hpp"
-#include "zipit/shapes.hpp"
-#include "zipit/spiral.hpp"
-#include "zipit/unfold.hpp"
+#include "zipit/decompose/decomposition.hpp"
+#include "zipit/mesh/error.hpp"
+#include "zipit/param/parameterization.hpp"
+#include "zipit/ribbon/ribbon_boundary.hpp"
+#include "zipit/ribbon/ribbon.hpp"
+#include "zipit/mesh/shapes.hpp"
+#include "zipit/spiral/spiral.hpp"
+#include "zipit/unfold/unfold.hpp"
 
 using namespace zipit;
 

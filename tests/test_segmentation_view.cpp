@@ -11,10 +11,10 @@
 #include <CGAL/IO/PLY.h>
 
 #include "test_support.hpp"
-#include "zipit/error.hpp"
-#include "zipit/mesh_io.hpp"
-#include "zipit/segmentation_view.hpp"
-#include "zipit/shapes.hpp"
+#include "zipit/mesh/error.hpp"
+#include "zipit/mesh/mesh_io.hpp"
+#include "zipit/decompose/segmentation_view.hpp"
+#include "zipit/mesh/shapes.hpp"
 
 using namespace zipit;
 using test::count;

@@ -8,8 +8,8 @@
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 
-#include "zipit/shapes.hpp"
-#include "zipit/topology.hpp"
+#include "zipit/mesh/shapes.hpp"
+#include "zipit/mesh/topology.hpp"
 
 using namespace zipit;
 namespace PMP = CGAL::Polygon_mesh_processing;

@@ -2,11 +2,11 @@
 
 #include <cmath>
 
-#include "zipit/decomposition.hpp"
-#include "zipit/error.hpp"
-#include "zipit/parameterization.hpp"
-#include "zipit/shapes.hpp"
-#include "zipit/spiral.hpp"
+#include "zipit/decompose/decomposition.hpp"
+#include "zipit/mesh/error.hpp"
+#include "zipit/param/parameterization.hpp"
+#include "zipit/mesh/shapes.hpp"
+#include "zipit/spiral/spiral.hpp"
 
 using namespace zipit;
 

@@ -12,7 +12,7 @@
 #include <vector>
 #include <iterator>
 
-#include "zipit/mesh_io.hpp"
+#include "zipit/mesh/mesh_io.hpp"
 
 namespace zipit::test {
 

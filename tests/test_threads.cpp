@@ -11,8 +11,8 @@
 
 #include <Eigen/Core>
 
-#include "zipit/pipeline.hpp"
-#include "zipit/shapes.hpp"
+#include "zipit/pipeline/pipeline.hpp"
+#include "zipit/mesh/shapes.hpp"
 
 using namespace zipit;
 

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "zipit/shapes.hpp"
-#include "zipit/topology.hpp"
+#include "zipit/mesh/shapes.hpp"
+#include "zipit/mesh/topology.hpp"
 
 using namespace zipit;
 

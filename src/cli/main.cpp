@@ -15,7 +15,7 @@
 
 #include "options.hpp"
 #include "report.hpp"
-#include "zipit/detail/stats.hpp"
+#include "zipit/mesh/detail/stats.hpp"
 #include "zipit/zipit.hpp"
 
 #include <CGAL/Polygon_mesh_processing/bbox.h>

@@ -10,7 +10,7 @@
 #include <CLI/CLI.hpp>
 #include <Eigen/Core>
 
-#include "zipit/error.hpp"
+#include "zipit/mesh/error.hpp"
 
 namespace zipit::cli {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <map>
 
-#include "zipit/topology.hpp"
+#include "zipit/mesh/topology.hpp"
 
 namespace zipit::cli {
 using nlohmann::json;

@@ -5,10 +5,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "zipit/decomposition.hpp"
-#include "zipit/mesh.hpp"
-#include "zipit/parameterization.hpp"
-#include "zipit/pipeline.hpp"
+#include "zipit/decompose/decomposition.hpp"
+#include "zipit/mesh/mesh.hpp"
+#include "zipit/param/parameterization.hpp"
+#include "zipit/pipeline/pipeline.hpp"
 
 namespace zipit::cli {
 

@@ -1,0 +1,59 @@
+#pragma once
+// The whole method behind one call: scale, decompose, parameterize, spiral, ribbon, unfold, plan.
+// `zipit make` is this plus file writing; library users can call the stages one by one instead.
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "zipit/decompose/decomposition.hpp"
+#include "zipit/plan/fabrication.hpp"
+#include "zipit/param/parameterization.hpp"
+#include "zipit/ribbon/ribbon.hpp"
+#include "zipit/ribbon/ribbon_boundary.hpp"
+#include "zipit/spiral/spiral.hpp"
+#include "zipit/unfold/unfold.hpp"
+
+namespace zipit {
+
+struct PipelineOptions {
+  double size_mm = 500;   ///< the mesh is scaled so its bounding box's largest side is this long
+  /// Ribbon width in mm; 0 picks default_width().
+  double width_mm = 0;
+  std::vector<int> labels; ///< per face; empty: automatic decomposition into auto_k cylinders
+  int auto_k = 0;
+  SpiralOptions spiral;    ///< order, windings, passing points (its width is set from width_mm)
+  ParamOptions param;
+  UnfoldOptions unfold;
+  PlanOptions plan;
+  /// Called when a stage starts ("decompose", "param", "spiral", "ribbon", "unfold", "plan").
+  std::function<void(const std::string& stage)> stage_started;
+  void validate() const; ///< throws zipit::Error
+};
+
+struct PipelineResult {
+  Mesh mesh;               ///< the input scaled to mm
+  double scale = 1;        ///< mm per input unit
+  Decomposition decomposition;
+  Parameterization param;
+  double width_mm = 0;     ///< the width used
+  Spiral spiral;
+  Ribbon ribbon;
+  RibbonMetrics ribbon_metrics;
+  Layout layout;
+  CutPlan plan;
+  std::map<std::string, double> seconds; ///< per stage, and "total"
+};
+
+/// The width that gives about the paper's zipper length (10 m for a 500 mm model): surface
+/// area / 10 m, scaled with the model's size, and narrow enough for every cylinder to hold its
+/// line (Fermat pairs: two) with room to spare.
+double default_width(const Mesh& mesh_mm, const Decomposition& decomposition, const Parameterization& param,
+                     const std::vector<int>& order);
+
+/// Scales `mesh` by `factor` about the origin.
+void scale_mesh(Mesh& mesh, double factor);
+
+PipelineResult run_pipeline(const Mesh& mesh, const PipelineOptions& options);
+
+} // namespace zipit

@@ -1,0 +1,99 @@
+#pragma once
+// Stage 6 (paper section 3.4): the surface cut along the curve, remeshed as a developable ribbon.
+//
+// The ribbon is a topological disk; its boundary is the two sides of the curve and the open
+// loops. zipit triangulates it using only boundary vertices, so it has no interior vertex and is
+// developable: rulings (segments joining adjacent windings at the same parameter x) split it
+// into quads, each quad gets the diagonal closer to the input surface, and whatever has no
+// ruling correspondence (around interfaces, open loops, Fermat turns) is filled with CGAL's
+// hole triangulation of the boundary polygon (a 2D constrained Delaunay triangulation where the
+// polygon projects simply, the 3D minimal-area one otherwise) - never with an added vertex.
+//
+// The first half of the interface is generic: any curve on any surface, given as the ribbon's
+// boundary cycle (two-sided samples and open-boundary points) plus its rulings, becomes a ribbon
+// with triangulate_ribbon(). ribbon_boundary() (ribbon_boundary.hpp) builds that input from a
+// Spiral.
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "zipit/mesh/mesh.hpp"
+
+namespace zipit {
+
+enum class RibbonSide : signed char {
+  left = 1,   ///< the left side of the curve (walking along it, surface normal up)
+  right = -1, ///< its right side
+  open = 0    ///< a point of an open boundary of the surface, not on the zipper
+};
+
+/// One boundary vertex of the ribbon.
+struct RibbonVertex {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  RibbonSide side = RibbonSide::open;
+  int curve_point = -1;  ///< the curve sample it is a copy of (-1 on an open boundary)
+  double arc_length = 0; ///< the zipper correspondence: the two copies of a sample share it
+  /// Where it lies in a parameter domain, if known: fill regions whose vertices all lie in one
+  /// cylinder are triangulated there (CDT in uv) rather than in 3D.
+  int cylinder = -1;
+  Eigen::Vector2d uv = Eigen::Vector2d::Zero();
+};
+
+/// The ribbon's boundary walked once, ribbon on the left, and chords across it.
+struct RibbonBoundary {
+  std::vector<RibbonVertex> cycle;
+  /// Rulings as pairs of cycle indices. They must not cross each other.
+  std::vector<std::array<std::size_t, 2>> rulings;
+  /// Per cylinder its period l (the uv domain repeats every l in x); empty without uv charts.
+  std::vector<double> periods;
+  /// Points shared by two cylinders' domains (their interfaces), with both uv: across an
+  /// interface one domain continues the other turned by pi (the Int constraints), so a fill that
+  /// spans two cylinders is triangulated in one flat chart. Empty: such fills are filled in 3D.
+  struct SharedPoint {
+    int cylinder_a = -1, cylinder_b = -1;
+    Eigen::Vector2d uv_a, uv_b;
+    Eigen::Vector3d position;
+  };
+  std::vector<SharedPoint> shared_points;
+};
+
+/// A developable triangle mesh whose vertices are exactly the boundary cycle.
+struct Ribbon {
+  std::vector<RibbonVertex> vertices;            ///< the boundary cycle, in order
+  std::vector<std::array<int, 3>> triangles;     ///< consistently oriented (cycle order)
+  std::vector<std::array<std::size_t, 2>> rulings;
+  std::size_t quads = 0;         ///< regions between two consecutive rulings
+  std::size_t fill_regions = 0;  ///< regions without ruling correspondence
+  std::size_t fill_triangles = 0;
+  std::size_t fill_regions_uv = 0; ///< of those, triangulated by a CDT in a parameter domain
+
+  /// 3D positions (n x 3) and triangles (m x 3), libigl style.
+  Eigen::MatrixXd V() const;
+  Eigen::MatrixXi F() const;
+  /// The ribbon as a half-edge mesh (vertex i = cycle vertex i).
+  Mesh mesh() const;
+};
+
+/// Triangulates the disk bounded by `boundary.cycle`. When `surface` is given, each quad between
+/// two rulings gets the diagonal whose midpoint lies closer to it; otherwise the shorter one.
+/// Throws zipit::Error for fewer than three vertices, non-finite positions, chords out of range
+/// or crossing each other.
+Ribbon triangulate_ribbon(const RibbonBoundary& boundary, const Mesh* surface = nullptr);
+
+/// Figures for the report's `ribbon` section.
+struct RibbonMetrics {
+  std::size_t triangles = 0, interior_vertices = 0;
+  double width_mean = 0, width_cv = 0;   ///< ruling lengths in 3D
+  double hausdorff = 0, mean_distance = 0; ///< between ribbon and surface, both directions sampled
+  double bbox_diagonal = 0;              ///< of the surface, for the relative figures
+};
+
+/// Distances are sampled at about `samples` points on each of the two meshes. Faces of `surface`
+/// with `face_cylinder[f] < 0` (removed by the decomposition: holes the user opened) are not
+/// sampled, since the ribbon is not meant to cover them; empty means every face counts.
+RibbonMetrics measure_ribbon(const Ribbon& ribbon, const Mesh& surface, std::size_t samples = 20000,
+                             const std::vector<int>& face_cylinder = {});
+
+} // namespace zipit

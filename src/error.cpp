@@ -1,7 +1,0 @@
-#include "zipit/error.hpp"
-
-namespace zipit {
-
-Error::Error(const std::string& message) : std::runtime_error(message) {}
-
-} // namespace zipit

@@ -1,0 +1,393 @@
+#include "zipit/ribbon/ribbon.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <set>
+#include <stdexcept>
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include "zipit/decompose/decomposition.hpp"
+#include "zipit/decompose/detail/far_loop.hpp"
+#include "zipit/mesh/detail/stats.hpp"
+#include "zipit/mesh/error.hpp"
+#include "zipit/param/parameterization.hpp"
+#include "zipit/spiral/spiral.hpp"
+
+namespace zipit {
+
+namespace {
+
+using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
+using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
+
+Point_3 point(const Eigen::Vector3d& p) { return {p.x(), p.y(), p.z()}; }
+Eigen::Vector3d vec(const Point_3& p) { return {p.x(), p.y(), p.z()}; }
+
+// A constrained Delaunay triangulation of a simple polygon given in the plane, using only its
+// vertices; empty if the polygon is not simple (then the triangle count would be off).
+std::vector<std::array<int, 3>> cdt_polygon(const std::vector<Eigen::Vector2d>& poly) {
+  using Vb = CGAL::Triangulation_vertex_base_with_info_2<int, Kernel>;
+  using Fb = CGAL::Constrained_triangulation_face_base_2<Kernel>;
+  using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+  using Cdt = CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds, CGAL::No_constraint_intersection_tag>;
+  const int k = int(poly.size());
+  Cdt cdt;
+  std::vector<Cdt::Vertex_handle> vh;
+  try {
+    for (int i = 0; i < k; ++i) {
+      vh.push_back(cdt.insert(Point_2(poly[std::size_t(i)].x(), poly[std::size_t(i)].y())));
+      vh.back()->info() = i;
+    }
+    if (int(cdt.number_of_vertices()) != k) return {}; // two vertices at one point
+    for (int i = 0; i < k; ++i) cdt.insert_constraint(vh[std::size_t(i)], vh[std::size_t((i + 1) % k)]);
+  } catch (const std::exception&) {
+    return {}; // crossing edges
+  }
+  // Inside = reached from the infinite face by crossing an odd number of constraints.
+  std::map<Cdt::Face_handle, int> depth;
+  std::vector<Cdt::Face_handle> todo{cdt.infinite_face()};
+  depth[cdt.infinite_face()] = 0;
+  for (std::size_t at = 0; at < todo.size(); ++at) {
+    const Cdt::Face_handle f = todo[at];
+    for (int e = 0; e < 3; ++e) {
+      const Cdt::Face_handle g = f->neighbor(e);
+      if (depth.count(g)) continue;
+      depth[g] = depth[f] + (cdt.is_constrained({f, e}) ? 1 : 0);
+      todo.push_back(g);
+    }
+  }
+  std::vector<std::array<int, 3>> out;
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+    if (depth[f] % 2 == 1) out.push_back({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()});
+  }
+  if (int(out.size()) != k - 2) return {};
+  return out;
+}
+
+// A fill polygon whose vertices lie in two neighbouring cylinders, laid out in one flat chart
+// and triangulated by the CDT: walking the polygon, steps inside a cylinder are uv differences
+// (x unwrapped by the period); a step into the other cylinder passes through the shared point
+// nearest to it, where the chart turns by pi (the Int constraints make the two domains' copies
+// of an interface differ by exactly that). Empty when the polygon touches more or other
+// cylinders, the walk does not close (around a junction's cone point it cannot) or the chart
+// polygon is not simple.
+std::vector<std::array<int, 3>> cdt_across_interface(const RibbonBoundary& b, const std::vector<RibbonVertex>& vertices,
+                                                     const std::vector<std::size_t>& poly) {
+  if (b.shared_points.empty() || b.periods.empty()) return {};
+  const int c0 = vertices[poly[0]].cylinder;
+  int c1 = -1;
+  for (std::size_t i : poly) {
+    const int c = vertices[i].cylinder;
+    if (c < 0 || std::size_t(c) >= b.periods.size()) return {};
+    if (c != c0) {
+      if (c1 >= 0 && c != c1) return {};
+      c1 = c;
+    }
+  }
+  if (c1 < 0) return {};
+  std::vector<const RibbonBoundary::SharedPoint*> shared;
+  for (const auto& sp : b.shared_points) {
+    if ((sp.cylinder_a == c0 && sp.cylinder_b == c1) || (sp.cylinder_a == c1 && sp.cylinder_b == c0)) shared.push_back(&sp);
+  }
+  if (shared.empty()) return {};
+  auto unwrap = [&](Eigen::Vector2d d, int c) {
+    const double l = b.periods[std::size_t(c)];
+    d.x() -= l * std::round(d.x() / l);
+    return d;
+  };
+  std::vector<Eigen::Vector2d> flat{vertices[poly[0]].uv};
+  double sign = 1; // the chart is c0's domain; c1's is turned by pi in it
+  for (std::size_t k = 1; k <= poly.size(); ++k) {
+    const RibbonVertex& from = vertices[poly[k - 1]];
+    const RibbonVertex& to = vertices[poly[k % poly.size()]];
+    if (from.cylinder == to.cylinder) {
+      flat.push_back(flat.back() + sign * unwrap(to.uv - from.uv, to.cylinder));
+      continue;
+    }
+    const Eigen::Vector3d middle = 0.5 * (from.position + to.position);
+    const RibbonBoundary::SharedPoint* via = shared.front();
+    for (const auto* sp : shared) {
+      if ((sp->position - middle).squaredNorm() < (via->position - middle).squaredNorm()) via = sp;
+    }
+    const bool a_is_from = via->cylinder_a == from.cylinder;
+    const Eigen::Vector2d via_from = a_is_from ? via->uv_a : via->uv_b, via_to = a_is_from ? via->uv_b : via->uv_a;
+    const Eigen::Vector2d at_via = flat.back() + sign * unwrap(via_from - from.uv, from.cylinder);
+    sign = -sign;
+    flat.push_back(at_via + sign * unwrap(to.uv - via_to, to.cylinder));
+  }
+  const double scale = std::max(b.periods[std::size_t(c0)], b.periods[std::size_t(c1)]);
+  if (sign != 1 || (flat.back() - flat.front()).norm() > 1e-6 * scale) return {};
+  flat.pop_back();
+  return cdt_polygon(flat);
+}
+
+// A polygon's triangulation without new vertices: CGAL's 3D hole filling (minimal area; no
+// projection to a plane, which would fold a ring-shaped region into a disk), or, for large
+// polygons or should that fail, greedy ear cutting by the shortest new edge.
+std::vector<std::array<int, 3>> fill_polygon(const std::vector<Eigen::Vector3d>& poly) {
+  const int k = int(poly.size());
+  std::vector<std::array<int, 3>> out;
+  if (k == 3) return {{0, 1, 2}};
+  std::vector<Point_3> pts;
+  for (const auto& p : poly) pts.push_back(point(p));
+  std::vector<CGAL::Triple<int, int, int>> patch;
+  // The exhaustive search (cubic in k, seconds at a few hundred vertices) is deterministic; CGAL 5.5's Delaunay-restricted one
+  // returned different triangulations for one polygon in one process, so it is not used, and
+  // large polygons go straight to the ear cutting below.
+  if (k <= 60) {
+    CGAL::Polygon_mesh_processing::triangulate_hole_polyline(
+        pts, std::back_inserter(patch),
+        CGAL::parameters::use_2d_constrained_delaunay_triangulation(false).use_delaunay_triangulation(false));
+  }
+  if (int(patch.size()) == k - 2) {
+    for (const auto& t : patch) out.push_back({t.first, t.second, t.third});
+    return out;
+  }
+  std::vector<int> ring(static_cast<std::size_t>(k));
+  for (int i = 0; i < k; ++i) ring[std::size_t(i)] = i;
+  while (ring.size() > 3) {
+    std::size_t best = 0;
+    double shortest = 1e300;
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      const int a = ring[(i + ring.size() - 1) % ring.size()], c = ring[(i + 1) % ring.size()];
+      const double len = (poly[std::size_t(a)] - poly[std::size_t(c)]).norm();
+      if (len < shortest) shortest = len, best = i;
+    }
+    out.push_back({ring[(best + ring.size() - 1) % ring.size()], ring[best], ring[(best + 1) % ring.size()]});
+    ring.erase(ring.begin() + long(best));
+  }
+  out.push_back({ring[0], ring[1], ring[2]});
+  return out;
+}
+
+} // namespace
+
+Eigen::MatrixXd Ribbon::V() const {
+  Eigen::MatrixXd v(Eigen::Index(vertices.size()), 3);
+  for (std::size_t i = 0; i < vertices.size(); ++i) v.row(Eigen::Index(i)) = vertices[i].position.transpose();
+  return v;
+}
+
+Eigen::MatrixXi Ribbon::F() const {
+  Eigen::MatrixXi f(Eigen::Index(triangles.size()), 3);
+  for (std::size_t i = 0; i < triangles.size(); ++i) {
+    for (int k = 0; k < 3; ++k) f(Eigen::Index(i), k) = triangles[i][std::size_t(k)];
+  }
+  return f;
+}
+
+Mesh Ribbon::mesh() const {
+  Mesh m;
+  for (const auto& v : vertices) m.add_vertex(point(v.position));
+  for (const auto& t : triangles) {
+    if (m.add_face(Vertex(Mesh::size_type(t[0])), Vertex(Mesh::size_type(t[1])), Vertex(Mesh::size_type(t[2]))) ==
+        Mesh::null_face()) {
+      throw std::logic_error("ribbon: the triangulation is not a manifold disk");
+    }
+  }
+  return m;
+}
+
+Ribbon triangulate_ribbon(const RibbonBoundary& b, const Mesh* surface) {
+  const std::size_t n = b.cycle.size();
+  if (n < 3) throw Error("a ribbon boundary needs at least three vertices");
+  for (const auto& v : b.cycle) {
+    if (!v.position.allFinite()) throw Error("a ribbon boundary vertex has a non-finite position");
+  }
+  // Chords as intervals [a, b] of the cycle; non-crossing chords nest like brackets.
+  struct Chord {
+    std::size_t a, b;
+  };
+  std::vector<Chord> chords;
+  for (const auto& r : b.rulings) {
+    if (r[0] >= n || r[1] >= n || r[0] == r[1]) throw Error("a ruling names a vertex outside the ribbon boundary");
+    const std::size_t lo = std::min(r[0], r[1]), hi = std::max(r[0], r[1]);
+    if (hi - lo < 2 || (lo == 0 && hi == n - 1)) continue; // a boundary edge, not a chord
+    chords.push_back({lo, hi});
+  }
+  std::sort(chords.begin(), chords.end(), [](const Chord& x, const Chord& y) {
+    return x.a != y.a ? x.a < y.a : x.b > y.b;
+  });
+  chords.erase(std::unique(chords.begin(), chords.end(),
+                           [](const Chord& x, const Chord& y) { return x.a == y.a && x.b == y.b; }),
+               chords.end());
+  // Nesting tree: children[c + 1] lists the chords directly inside chord c (index 0: the root).
+  std::vector<std::vector<std::size_t>> children(chords.size() + 1);
+  std::vector<std::size_t> stack;
+  for (std::size_t c = 0; c < chords.size(); ++c) {
+    while (!stack.empty() && chords[stack.back()].b <= chords[c].a) stack.pop_back();
+    if (!stack.empty() && chords[c].b > chords[stack.back()].b) {
+      throw Error("two rulings of the ribbon cross each other");
+    }
+    children[stack.empty() ? 0 : stack.back() + 1].push_back(c);
+    stack.push_back(c);
+  }
+
+  Ribbon rb;
+  rb.vertices = b.cycle;
+  std::unique_ptr<Tree> tree;
+  if (surface) {
+    tree = std::make_unique<Tree>(faces(*surface).first, faces(*surface).second, *surface);
+    tree->accelerate_distance_queries();
+  }
+  auto add = [&](int x, int y, int z) {
+    std::array<int, 3> t{x, y, z};
+    std::sort(t.begin(), t.end()); // cycle order: consistent orientation
+    rb.triangles.push_back(t);
+  };
+  auto region = [&](std::size_t node, std::size_t first, std::size_t last, bool closed_by_chord) {
+    std::vector<std::size_t> poly;
+    std::size_t at = first;
+    for (std::size_t c : children[node]) {
+      for (std::size_t i = at; i <= chords[c].a; ++i) poly.push_back(i);
+      at = chords[c].b;
+    }
+    for (std::size_t i = at; i <= last; ++i) poly.push_back(i);
+    (void)closed_by_chord;
+    if (poly.size() < 3) return;
+    if (poly.size() == 4) {
+      // Between two rulings: (a, a+1, b-1, b) with chord (a, b) and the child chord (a+1, b-1).
+      const auto P = [&](std::size_t i) { return rb.vertices[poly[i]].position; };
+      bool first_diagonal = (P(0) - P(2)).norm() < (P(1) - P(3)).norm();
+      if (tree) {
+        const double d02 = std::sqrt(CGAL::to_double(tree->squared_distance(point(0.5 * (P(0) + P(2))))));
+        const double d13 = std::sqrt(CGAL::to_double(tree->squared_distance(point(0.5 * (P(1) + P(3))))));
+        first_diagonal = d02 < d13;
+      }
+      const int v0 = int(poly[0]), v1 = int(poly[1]), v2 = int(poly[2]), v3 = int(poly[3]);
+      if (first_diagonal) {
+        add(v0, v1, v2);
+        add(v0, v2, v3);
+      } else {
+        add(v0, v1, v3);
+        add(v1, v2, v3);
+      }
+      if (node != 0 && !children[node].empty()) ++rb.quads; else ++rb.fill_regions, rb.fill_triangles += 2;
+      return;
+    }
+    if (poly.size() == 3) {
+      add(int(poly[0]), int(poly[1]), int(poly[2]));
+      return;
+    }
+    // In one cylinder's domain, unwrapped along the polygon, if all its vertices lie there.
+    std::vector<std::array<int, 3>> tris;
+    const int c = rb.vertices[poly[0]].cylinder;
+    bool one_chart = c >= 0 && std::size_t(c) < b.periods.size();
+    for (std::size_t i : poly) one_chart = one_chart && rb.vertices[i].cylinder == c;
+    if (one_chart) {
+      const double l = b.periods[std::size_t(c)];
+      std::vector<Eigen::Vector2d> flat{rb.vertices[poly[0]].uv};
+      for (std::size_t i = 1; i <= poly.size(); ++i) {
+        const Eigen::Vector2d q = rb.vertices[poly[i % poly.size()]].uv;
+        const double dx = q.x() - flat.back().x();
+        flat.emplace_back(flat.back().x() + dx - l * std::round(dx / l), q.y());
+      }
+      // The walk must close without going around the cylinder.
+      if ((flat.back() - flat.front()).norm() < 1e-9 * l) {
+        flat.pop_back();
+        tris = cdt_polygon(flat);
+      }
+      if (!tris.empty()) ++rb.fill_regions_uv;
+    }
+    if (tris.empty() && !one_chart) {
+      tris = cdt_across_interface(b, rb.vertices, poly);
+      if (!tris.empty()) ++rb.fill_regions_uv;
+    }
+    if (tris.empty()) {
+      std::vector<Eigen::Vector3d> pts;
+      for (std::size_t i : poly) pts.push_back(rb.vertices[i].position);
+      tris = fill_polygon(pts);
+    }
+    for (const auto& t : tris) add(int(poly[std::size_t(t[0])]), int(poly[std::size_t(t[1])]), int(poly[std::size_t(t[2])]));
+    ++rb.fill_regions;
+    rb.fill_triangles += tris.size();
+  };
+  region(0, 0, n - 1, false);
+  for (std::size_t c = 0; c < chords.size(); ++c) region(c + 1, chords[c].a, chords[c].b, true);
+  for (const Chord& c : chords) rb.rulings.push_back({c.a, c.b});
+  if (rb.triangles.size() != n - 2) {
+    throw std::logic_error("ribbon: " + std::to_string(rb.triangles.size()) + " triangles for a polygon of " +
+                           std::to_string(n) + " vertices");
+  }
+  return rb;
+}
+
+
+namespace {
+
+// Deterministic area-weighted samples: a barycentric grid per triangle.
+std::vector<Point_3> samples_on(const std::vector<std::array<Eigen::Vector3d, 3>>& tris, std::size_t want) {
+  double total = 0;
+  for (const auto& t : tris) total += 0.5 * (t[1] - t[0]).cross(t[2] - t[0]).norm();
+  std::vector<Point_3> out;
+  for (const auto& t : tris) {
+    const double area = 0.5 * (t[1] - t[0]).cross(t[2] - t[0]).norm();
+    const double share = total > 0 ? area / total * double(want) : 0;
+    int r = 1;
+    while (r * (r + 1) / 2 < share) ++r;
+    for (int i = 0; i < r; ++i) {
+      for (int j = 0; i + j < r; ++j) {
+        const double u = (i + 1.0 / 3) / r, v = (j + 1.0 / 3) / r;
+        out.push_back(point((1 - u - v) * t[0] + u * t[1] + v * t[2]));
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<std::array<Eigen::Vector3d, 3>> triangles_of(const Mesh& m, const std::vector<int>& keep = {}) {
+  std::vector<std::array<Eigen::Vector3d, 3>> out;
+  for (Face f : m.faces()) {
+    if (!keep.empty() && keep[f.idx()] < 0) continue;
+    std::array<Eigen::Vector3d, 3> t;
+    int k = 0;
+    for (Vertex v : CGAL::vertices_around_face(m.halfedge(f), m)) t[std::size_t(k++)] = vec(m.point(v));
+    out.push_back(t);
+  }
+  return out;
+}
+
+} // namespace
+
+RibbonMetrics measure_ribbon(const Ribbon& ribbon, const Mesh& surface, std::size_t samples,
+                             const std::vector<int>& face_cylinder) {
+  RibbonMetrics m;
+  m.triangles = ribbon.triangles.size();
+  const Mesh rm = ribbon.mesh();
+  for (Vertex v : rm.vertices()) m.interior_vertices += !rm.is_border(v, false);
+  std::vector<double> lengths;
+  for (const auto& r : ribbon.rulings) lengths.push_back((ribbon.vertices[r[0]].position - ribbon.vertices[r[1]].position).norm());
+  detail::mean_and_cv(lengths, m.width_mean, m.width_cv);
+  const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(surface);
+  m.bbox_diagonal = std::sqrt(std::pow(box.xmax() - box.xmin(), 2) + std::pow(box.ymax() - box.ymin(), 2) +
+                              std::pow(box.zmax() - box.zmin(), 2));
+  // Ribbon -> surface and surface -> ribbon, each from its own samples.
+  Tree to_surface(faces(surface).first, faces(surface).second, surface);
+  to_surface.accelerate_distance_queries();
+  Tree to_ribbon(faces(rm).first, faces(rm).second, rm);
+  to_ribbon.accelerate_distance_queries();
+  double mean = 0, worst = 0;
+  const auto from_ribbon = samples_on(triangles_of(rm), samples);
+  for (const Point_3& p : from_ribbon) {
+    const double dist = std::sqrt(CGAL::to_double(to_surface.squared_distance(p)));
+    mean += dist;
+    worst = std::max(worst, dist);
+  }
+  for (const Point_3& p : samples_on(triangles_of(surface, face_cylinder), samples)) {
+    worst = std::max(worst, std::sqrt(CGAL::to_double(to_ribbon.squared_distance(p))));
+  }
+  m.hausdorff = worst;
+  m.mean_distance = from_ribbon.empty() ? 0 : mean / double(from_ribbon.size());
+  return m;
+}
+
+} // namespace zipit
