@@ -24,6 +24,7 @@ add_executable(zipit_tests
   test_cli_make.cpp
   test_cli_catalogue.cpp
   test_threads.cpp
+  test_pipeline.cpp
   test_allocator.cpp
   test_openmp_inline.cpp
 )

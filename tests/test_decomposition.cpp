@@ -202,3 +202,12 @@ TEST_CASE("decomposition: knot (genus 1) decomposes with a labels file that cuts
   }
   REQUIRE(decomposed);
 }
+
+TEST_CASE("decomposition: a mesh with removed elements is a user error, not an internal one", "[decomposition][errors]") {
+  Mesh tube = make_tube({1.0, 4.0, 12});
+  const std::vector<int> labels(tube.number_of_faces(), 0);
+  tube.remove_face(*tube.faces().begin()); // marked removed, not yet collected
+  REQUIRE(tube.has_garbage());
+  REQUIRE_THROWS_AS(decompose(tube, labels), Error);
+  REQUIRE_THROWS_WITH(decompose(tube, labels), Contains("collect_garbage"));
+}

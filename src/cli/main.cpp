@@ -18,7 +18,6 @@
 #include "zipit/mesh/detail/stats.hpp"
 #include "zipit/zipit.hpp"
 
-#include <CGAL/Polygon_mesh_processing/bbox.h>
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -293,19 +292,9 @@ std::string sheet_name(int k, int sheets, const char* ext) {
   return "sheet-" + std::string(digits - std::min(digits, number.size()), '0') + number + "." + ext;
 }
 
-int run_make(const zipit::cli::MakeArgs& a) {
-  if ((a.auto_k > 0) == !a.labels.empty()) throw zipit::Error("make: give either --auto K or --labels FILE");
-  if (a.out.empty()) throw zipit::Error("make: --out needs a folder name");
-  if (!a.stop_after.empty() && a.stop_after != "spiral") {
-    throw zipit::Error("--stop-after '" + a.stop_after + "': only 'spiral' is supported");
-  }
-  {
-    std::error_code ec;
-    const fs::file_status st = fs::status(a.out, ec);
-    if (fs::exists(st) && !fs::is_directory(st)) {
-      throw zipit::Error("output folder '" + a.out + "' exists and is not a folder; choose another --out");
-    }
-  }
+// The library's options for `zipit make`'s arguments; the values are checked by the library's
+// validate() (its messages are mapped onto the flags by report_option_error()).
+zipit::PipelineOptions pipeline_options(const zipit::cli::MakeArgs& a) {
   zipit::PipelineOptions o;
   o.size_mm = a.size;
   o.width_mm = a.width;
@@ -316,83 +305,31 @@ int run_make(const zipit::cli::MakeArgs& a) {
   o.spiral.heights = a.heights == "surface" ? zipit::SpiralHeights::surface : zipit::SpiralHeights::parameter;
   o.param.solver = a.solver == "slim" ? zipit::ParamSolver::slim : zipit::ParamSolver::newton;
   std::tie(o.unfold.bed_width, o.unfold.bed_height) = zipit::cli::parse_bed(a.bed);
-  zipit::PreviewOptions preview_options;
-  preview_options.up = zipit::cli::parse_up(a.up);
   o.plan.seam_allowance = a.seam_allowance;
-  if (!(a.size > 0) || !std::isfinite(a.size)) throw zipit::Error("--size must be a positive number of mm");
-  // Without --width the width stays 0, "pick one" to the library; a user who types --width 0
-  // asked for no ribbon.
-  if (a.width_given && !(a.width > 0 && std::isfinite(a.width))) {
-    throw zipit::Error("--width must be a positive number of mm (got " + zipit::detail::short_number(a.width) + ")");
-  }
-  for (std::size_t c = 0; c < a.windings.size(); ++c) {
-    if (!(a.windings[c] > 0) || !std::isfinite(a.windings[c])) {
-      throw zipit::Error("--windings: the windings of cylinder " + std::to_string(c) + " must be positive (got " +
-                         zipit::detail::short_number(a.windings[c]) + ")");
-    }
-  }
+  if (a.stop_after == "spiral") o.stop_after = zipit::PipelineStage::spiral;
+  return o;
+}
 
-  const auto start = std::chrono::steady_clock::now();
-  const zipit::Mesh mesh = zipit::read_mesh(a.mesh).mesh;
-  const double seconds_read = seconds_since(start);
-  if (!a.labels.empty()) o.labels = zipit::read_labels(a.labels, mesh.number_of_faces());
-
-  const bool show_progress = !a.quiet && isatty(fileno(stderr));
-  const char* stages[] = {"decompose", "param", "spiral", "ribbon", "unfold", "plan"};
-  if (show_progress) {
-    o.stage_started = [&](const std::string& stage) {
-      int k = 0;
-      while (k < 6 && stage != stages[k]) ++k;
-      std::string bar(std::size_t(k), '#');
-      bar.resize(6, '.');
-      std::fprintf(stderr, "\r[%s] %-10s                              ", bar.c_str(), stage.c_str());
-      std::fflush(stderr);
-    };
-    o.param.progress = [](const zipit::ParamProgress& p) {
-      std::fprintf(stderr, "\r[#.....] param      iteration %4d  energy %.6f", p.iteration, p.energy);
-      std::fflush(stderr);
-    };
-  }
-  auto end_progress = [&] {
-    if (show_progress) std::fputc('\n', stderr);
+// The stage and Newton iterations on stderr while `make` runs, when stderr is a terminal.
+void show_progress(zipit::PipelineOptions& o) {
+  o.stage_started = [](const std::string& stage) {
+    static const char* const stages[] = {"decompose", "param", "spiral", "ribbon", "unfold", "plan"};
+    int k = 0;
+    while (k < 6 && stage != stages[k]) ++k;
+    std::string bar(std::size_t(k), '#');
+    bar.resize(6, '.');
+    std::fprintf(stderr, "\r[%s] %-10s                              ", bar.c_str(), stage.c_str());
+    std::fflush(stderr);
   };
+  o.param.progress = [](const zipit::ParamProgress& p) {
+    std::fprintf(stderr, "\r[#.....] param      iteration %4d  energy %.6f", p.iteration, p.energy);
+    std::fflush(stderr);
+  };
+}
 
-  // The output folder is opened (and its staging folder made) before the work, so a folder
-  // that cannot be written fails in a second, not after the whole pipeline.
-  StagedOutputDir out(a.out);
-  zipit::PipelineResult run;
+json make_report(const zipit::cli::MakeArgs& a, const zipit::Mesh& mesh, const zipit::PipelineResult& run,
+                 bool whole_run) {
   json report;
-  try {
-    if (a.stop_after == "spiral") {
-      // The same stages up to the curve, without ribbon and plans.
-      zipit::PipelineOptions po = o;
-      run.mesh = mesh;
-      const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(run.mesh);
-      const double largest = std::max({box.xmax() - box.xmin(), box.ymax() - box.ymin(), box.zmax() - box.zmin()});
-      run.scale = po.size_mm / largest;
-      zipit::scale_mesh(run.mesh, run.scale);
-      if (po.stage_started) po.stage_started("decompose");
-      run.decomposition = po.labels.empty() ? zipit::auto_decompose(run.mesh, po.auto_k).decomposition
-                                            : zipit::decompose(run.mesh, po.labels);
-      if (po.stage_started) po.stage_started("param");
-      run.param = zipit::parameterize(run.mesh, run.decomposition, po.param);
-      if (po.stage_started) po.stage_started("spiral");
-      zipit::SpiralOptions so = po.spiral;
-      so.width = po.width_mm > 0 ? po.width_mm : 1;
-      so.validate(run.decomposition);
-      so.order = so.order.empty() ? zipit::default_order(run.decomposition) : so.order;
-      run.width_mm = po.width_mm > 0 ? po.width_mm : zipit::default_width(run.mesh, run.decomposition, run.param, so.order);
-      so.width = run.width_mm;
-      run.spiral = zipit::make_spiral(run.mesh, run.decomposition, run.param, so);
-    } else {
-      run = zipit::run_pipeline(mesh, o);
-    }
-  } catch (...) {
-    end_progress();
-    throw;
-  }
-  end_progress();
-
   report["input"] = zipit::cli::input_report(mesh);
   report["input"]["file"] = fs::path(a.mesh).filename().string();
   report["input"]["scale_mm_per_unit"] = run.scale;
@@ -400,68 +337,114 @@ int run_make(const zipit::cli::MakeArgs& a) {
   report["param"] = zipit::cli::param_report(run.param);
   report["spiral"] = zipit::cli::spiral_report(run.spiral);
   report["spiral"]["width_mm"] = run.width_mm;
+  if (whole_run) {
+    report["ribbon"] = zipit::cli::ribbon_report(run);
+    report["unfold"] = zipit::cli::unfold_report(run);
+    report["zipper"] = zipit::cli::zipper_report(run);
+  }
+  return report;
+}
 
+// spiral.svg and spiral.obj: the curve in the parameter domains and on the surface.
+void write_curve_files(StagedOutputDir& out, const zipit::PipelineResult& run, std::vector<std::string>& written) {
   zipit::ParamSvgOptions svg;
   svg.curves = zipit::spiral_polylines(run.spiral, run.decomposition.cylinders.size());
   svg.title = "spiral: " + std::to_string(run.decomposition.cylinders.size()) + " cylinders, width " +
               std::to_string(int(std::lround(run.width_mm))) + " mm";
   zipit::write_param_svg(out.file("spiral.svg"), run.decomposition, run.param, svg);
   zipit::write_spiral_obj(out.file("spiral.obj"), run.spiral);
-  std::vector<std::string> written{"spiral.svg", "spiral.obj"};
-  if (a.stop_after.empty()) {
-    report["ribbon"] = zipit::cli::ribbon_report(run);
-    report["unfold"] = zipit::cli::unfold_report(run);
-    report["zipper"] = zipit::cli::zipper_report(run);
-    const int sheets = int(run.plan.sheets.size());
-    for (int k = 0; k < sheets; ++k) {
-      zipit::write_sheet_svg(out.file(sheet_name(k, sheets, "svg")), run.plan.sheets[std::size_t(k)]);
-      zipit::write_sheet_dxf(out.file(sheet_name(k, sheets, "dxf")), run.plan.sheets[std::size_t(k)]);
-      written.push_back(sheet_name(k, sheets, "svg/.dxf"));
-    }
-    zipit::write_ribbon_obj(out.file("ribbon.obj"), run.ribbon);
-    zipit::write_flat_obj(out.file("flat.obj"), run.layout);
-    zipit::PreviewInput preview;
-    preview.V = run.ribbon.V();
-    preview.F = run.ribbon.F();
-    preview.face_param.resize(preview.F.rows());
-    const double total = std::max(1e-12, run.plan.zipper_length);
-    for (Eigen::Index f = 0; f < preview.F.rows(); ++f) {
-      double s = 0;
-      for (int k = 0; k < 3; ++k) s += run.ribbon.vertices[std::size_t(preview.F(f, k))].arc_length;
-      preview.face_param[f] = std::clamp(s / 3 / total, 0.0, 1.0);
-    }
-    for (const auto& p : run.spiral.points) preview.curve.push_back(p.position);
-    preview.sheets = run.plan.sheets;
-    preview.title = fs::path(a.mesh).filename().string() + ": " + std::to_string(int(std::lround(run.plan.zipper_length / 10)) / 100.0).substr(0, 5) +
-                    " m of zipper, " + std::to_string(run.layout.pieces.size()) + " pieces on " +
-                    std::to_string(run.layout.sheets) + " sheets";
-    zipit::write_preview_svg(out.file("preview.svg"), preview, preview_options);
-    written.insert(written.end(), {"ribbon.obj", "flat.obj", "preview.svg"});
+  written.insert(written.end(), {"spiral.svg", "spiral.obj"});
+}
+
+// The sheets (SVG + DXF), ribbon.obj, flat.obj and preview.svg.
+void write_plan_files(StagedOutputDir& out, const zipit::cli::MakeArgs& a, const zipit::PipelineResult& run,
+                      std::vector<std::string>& written) {
+  const int sheets = int(run.plan.sheets.size());
+  for (int k = 0; k < sheets; ++k) {
+    zipit::write_sheet_svg(out.file(sheet_name(k, sheets, "svg")), run.plan.sheets[std::size_t(k)]);
+    zipit::write_sheet_dxf(out.file(sheet_name(k, sheets, "dxf")), run.plan.sheets[std::size_t(k)]);
+    written.push_back(sheet_name(k, sheets, "svg/.dxf"));
   }
+  zipit::write_ribbon_obj(out.file("ribbon.obj"), run.ribbon);
+  zipit::write_flat_obj(out.file("flat.obj"), run.layout);
+  zipit::PreviewOptions preview_options;
+  preview_options.up = zipit::cli::parse_up(a.up);
+  zipit::PreviewInput preview;
+  preview.V = run.ribbon.V();
+  preview.F = run.ribbon.F();
+  preview.face_param.resize(preview.F.rows());
+  const double total = std::max(1e-12, run.plan.zipper_length);
+  for (Eigen::Index f = 0; f < preview.F.rows(); ++f) {
+    double s = 0;
+    for (int k = 0; k < 3; ++k) s += run.ribbon.vertices[std::size_t(preview.F(f, k))].arc_length;
+    preview.face_param[f] = std::clamp(s / 3 / total, 0.0, 1.0);
+  }
+  for (const auto& p : run.spiral.points) preview.curve.push_back(p.position);
+  preview.sheets = run.plan.sheets;
+  preview.title = fs::path(a.mesh).filename().string() + ": " + std::to_string(int(std::lround(run.plan.zipper_length / 10)) / 100.0).substr(0, 5) +
+                  " m of zipper, " + std::to_string(run.layout.pieces.size()) + " pieces on " +
+                  std::to_string(run.layout.sheets) + " sheets";
+  zipit::write_preview_svg(out.file("preview.svg"), preview, preview_options);
+  written.insert(written.end(), {"ribbon.obj", "flat.obj", "preview.svg"});
+}
+
+void print_make_summary(const zipit::cli::MakeArgs& a, const zipit::PipelineResult& run, bool whole_run,
+                        const std::vector<std::string>& written) {
+  std::cout << a.mesh << ": " << run.decomposition.cylinders.size() << " cylinders, ribbon width "
+            << run.width_mm << " mm\n";
+  std::cout << "  zipper    " << run.spiral.length / 1000 << " m";
+  if (whole_run) {
+    std::cout << ", " << run.plan.markers << " markers every 50 mm\n"
+              << "  pieces    " << run.layout.pieces.size() << " on " << run.layout.sheets << " sheets of "
+              << a.bed << " mm (" << std::lround(100 * run.layout.utilization) << "% used)\n"
+              << "  distance  " << run.ribbon_metrics.hausdorff << " mm at most from the input ("
+              << 100 * run.ribbon_metrics.hausdorff / run.ribbon_metrics.bbox_diagonal << "% of its diagonal), "
+              << run.ribbon_metrics.mean_distance << " mm on average\n";
+  } else {
+    std::cout << "\n";
+  }
+  std::cout << "  wrote into " << a.out << ": ";
+  for (std::size_t i = 0; i < written.size(); ++i) std::cout << (i ? ", " : "") << written[i];
+  std::cout << ", report.json\n";
+}
+
+int run_make(const zipit::cli::MakeArgs& a) {
+  if ((a.auto_k > 0) == !a.labels.empty()) throw zipit::Error("make: give either --auto K or --labels FILE");
+  if (a.out.empty()) throw zipit::Error("make: --out needs a folder name");
+  zipit::PipelineOptions o = pipeline_options(a);
+  zipit::cli::parse_up(a.up); // a bad --up fails now, not after the pipeline
+  const auto start = std::chrono::steady_clock::now();
+  const zipit::Mesh mesh = zipit::read_mesh(a.mesh).mesh;
+  const double seconds_read = seconds_since(start);
+  if (!a.labels.empty()) o.labels = zipit::read_labels(a.labels, mesh.number_of_faces());
+  o.validate();
+
+  const bool progress = !a.quiet && isatty(fileno(stderr));
+  if (progress) show_progress(o);
+  // The output folder is opened (and its staging folder made) before the work, so a folder
+  // that cannot be written fails in a second, not after the whole pipeline.
+  StagedOutputDir out(a.out);
+  zipit::PipelineResult run;
+  try {
+    run = zipit::run_pipeline(mesh, o);
+  } catch (...) {
+    if (progress) std::fputc('\n', stderr);
+    throw;
+  }
+  if (progress) std::fputc('\n', stderr);
+
+  const bool whole_run = o.stop_after == zipit::PipelineStage::plan;
+  json report = make_report(a, mesh, run, whole_run);
+  std::vector<std::string> written;
+  write_curve_files(out, run, written);
+  if (whole_run) write_plan_files(out, a, run, written);
   json seconds{{"read", seconds_read}};
   for (const auto& [stage, secs] : run.seconds) seconds[stage] = secs;
   seconds["total"] = seconds_since(start);
   report["seconds"] = seconds;
   write_json_file(out.file("report.json"), report);
   out.commit();
-  if (!a.quiet) {
-    std::cout << a.mesh << ": " << run.decomposition.cylinders.size() << " cylinders, ribbon width "
-              << run.width_mm << " mm\n";
-    std::cout << "  zipper    " << run.spiral.length / 1000 << " m";
-    if (a.stop_after.empty()) {
-      std::cout << ", " << run.plan.markers << " markers every 50 mm\n"
-                << "  pieces    " << run.layout.pieces.size() << " on " << run.layout.sheets << " sheets of "
-                << a.bed << " mm (" << std::lround(100 * run.layout.utilization) << "% used)\n"
-                << "  distance  " << run.ribbon_metrics.hausdorff << " mm at most from the input ("
-                << 100 * run.ribbon_metrics.hausdorff / run.ribbon_metrics.bbox_diagonal << "% of its diagonal), "
-                << run.ribbon_metrics.mean_distance << " mm on average\n";
-    } else {
-      std::cout << "\n";
-    }
-    std::cout << "  wrote into " << a.out << ": ";
-    for (std::size_t i = 0; i < written.size(); ++i) std::cout << (i ? ", " : "") << written[i];
-    std::cout << ", report.json\n";
-  }
+  if (!a.quiet) print_make_summary(a, run, whole_run, written);
   return 0;
 }
 
@@ -486,11 +469,11 @@ int main(int argc, char** argv) {
     if (*o.info_cmd) return run_info(o.mesh_path, o.as_json);
     if (*o.shape_cmd) return run_shape(o.shape_name, o.resolution, o.closed, o.shape_out);
     if (*o.decompose_cmd) return run_decompose(o.decompose_mesh, o.auto_k, o.decompose_labels_in, o.decompose_out);
-    if (*o.make_cmd) {
-      o.make_args.width_given = o.make_cmd->count("--width") > 0;
-      return run_make(o.make_args);
-    }
+    if (*o.make_cmd) return run_make(o.make_args);
     if (*o.param_cmd) return run_param(o.param_mesh, o.param_k, o.param_labels, o.param_solver, o.param_out, o.param_quiet);
+  } catch (const zipit::OptionError& e) {
+    std::cerr << "zipit: " << zipit::cli::flag_for_option(e.option()) << ": " << e.problem() << "\n";
+    return 2;
   } catch (const zipit::Error& e) {
     std::cerr << "zipit: " << e.what() << "\n";
     return 2;

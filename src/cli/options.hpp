@@ -45,13 +45,52 @@ inline Eigen::Vector3d parse_up(const std::string& text) {
   return minus ? Eigen::Vector3d(-up) : up;
 }
 
+// Where the command line differs from the library: a user who types `--width 0` or a winding
+// count of 0 asked for no ribbon, while the library reads 0 as "pick one". Checked as parsed.
+inline CLI::Validator positive_number() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        try {
+          std::size_t used = 0;
+          const double v = std::stod(text, &used);
+          if (used == text.size() && v > 0 && std::isfinite(v)) return {};
+        } catch (const std::exception&) {
+        }
+        return "must be a positive number (got " + text + ")";
+      },
+      "POSITIVE");
+}
+
+/// The flag that sets a library option (OptionError::option(): "spiral.windings", ...), or the
+/// option's own name when the command line has no flag for it.
+inline std::string flag_for_option(const std::string& option) {
+  static const std::pair<const char*, const char*> flags[] = {
+      {"size_mm", "--size"},
+      {"width_mm", "--width"},
+      {"labels", "--labels"},
+      {"auto_k", "--auto"},
+      {"spiral.width", "--width"},
+      {"spiral.windings", "--windings"},
+      {"spiral.order", "--order"},
+      {"spiral.passing", "--passing"},
+      {"spiral.heights", "--heights"},
+      {"param.solver", "--solver"},
+      {"unfold.bed_width", "--bed"},
+      {"unfold.bed_height", "--bed"},
+      {"plan.seam_allowance", "--seam-allowance"},
+  };
+  for (const auto& [name, flag] : flags) {
+    if (option == name) return flag;
+  }
+  return option;
+}
+
 /// `zipit make`.
 struct MakeArgs {
   std::string mesh, labels, solver = "newton", out = "zipit-out", bed = "600x400", stop_after;
   int auto_k = 0;
   double size = 500, width = 0, seam_allowance = 0;
   std::string up = "z"; // the model's up axis, for the preview
-  bool width_given = false; // --width was on the command line (0 then is an error, not "pick one")
   std::vector<int> order;
   std::vector<double> windings, passing;
   bool quiet = false;
@@ -113,9 +152,12 @@ inline void add_options(CLI::App& app, Options& o) {
       ->check(CLI::Range(1, 1000))
       ->excludes(make_labels);
   o.make_cmd->add_option("--size", o.make_args.size, "largest side of the model's bounding box, mm (default 500)");
-  o.make_cmd->add_option("--width", o.make_args.width, "ribbon width, mm (default: about 10 m of zipper at 500 mm)");
+  o.make_cmd->add_option("--width", o.make_args.width, "ribbon width, mm (default: about 10 m of zipper at 500 mm)")
+      ->check(positive_number());
   o.make_cmd->add_option("--order", o.make_args.order, "traversal of the cylinders, e.g. 2,0,1")->delimiter(',');
-  o.make_cmd->add_option("--windings", o.make_args.windings, "windings per cylinder, e.g. 3,4.5,3")->delimiter(',');
+  o.make_cmd->add_option("--windings", o.make_args.windings, "windings per cylinder, e.g. 3,4.5,3")
+      ->delimiter(',')
+      ->check(positive_number());
   o.make_cmd->add_option("--passing", o.make_args.passing, "where the curve crosses each interface, fractions in [0,1]")
       ->delimiter(',');
   o.make_cmd->add_option("--heights", o.make_args.heights,
@@ -125,7 +167,8 @@ inline void add_options(CLI::App& app, Options& o) {
   o.make_cmd->add_option("--seam-allowance", o.make_args.seam_allowance, "mm added around every outline (default 0)");
   o.make_cmd->add_option("--solver", o.make_args.solver, "newton (default) or slim")->check(CLI::IsMember({"newton", "slim"}));
   o.make_cmd->add_option("--up", o.make_args.up, "the model's up axis in preview.svg: x, y, z (default), -x, -y, -z");
-  o.make_cmd->add_option("--stop-after", o.make_args.stop_after, "spiral: write only the curve (spiral.obj, spiral.svg)");
+  o.make_cmd->add_option("--stop-after", o.make_args.stop_after, "spiral: write only the curve (spiral.obj, spiral.svg)")
+      ->check(CLI::IsMember({"spiral"}));
   o.make_cmd->add_option("--out", o.make_args.out, "output folder (default zipit-out)");
   o.make_cmd->add_flag("--quiet", o.make_args.quiet, "no progress display and no summary");
 }

@@ -465,7 +465,7 @@ std::vector<std::pair<Vertex, int>> region_pinches(const Mesh& mesh, const std::
 
 Decomposition decompose(const Mesh& mesh, const std::vector<int>& labels,
                         const DecompositionOptions& options) {
-  if (mesh.has_garbage()) throw std::invalid_argument("decompose: the mesh has removed elements; collect_garbage() first");
+  if (mesh.has_garbage()) throw Error("decompose: the mesh has removed elements; call collect_garbage() on it first");
   check_labels(labels, mesh.number_of_faces());
   const Labelling lab(mesh, labels);
   const int region_count = *std::max_element(labels.begin(), labels.end()) + 1;

@@ -7,16 +7,32 @@
 #include <CGAL/Polygon_mesh_processing/measure.h>
 
 #include "zipit/decompose/auto_decompose.hpp"
+#include "zipit/mesh/detail/stats.hpp"
 #include "zipit/mesh/error.hpp"
 
 namespace zipit {
 
-void PipelineOptions::validate() const {
-  if (!(size_mm > 0) || !std::isfinite(size_mm)) throw Error("--size must be a positive number of mm");
-  if (!(width_mm >= 0) || !std::isfinite(width_mm)) {
-    throw Error("--width must be a positive number of mm (got " + std::to_string(width_mm) + ")");
+const char* stage_name(PipelineStage stage) {
+  switch (stage) {
+  case PipelineStage::decompose: return "decompose";
+  case PipelineStage::param: return "param";
+  case PipelineStage::spiral: return "spiral";
+  case PipelineStage::ribbon: return "ribbon";
+  case PipelineStage::unfold: return "unfold";
+  case PipelineStage::plan: return "plan";
   }
-  if (labels.empty() == (auto_k <= 0)) throw Error("give either a labels file or --auto K");
+  return "?";
+}
+
+void PipelineOptions::validate() const {
+  if (!(size_mm > 0) || !std::isfinite(size_mm)) {
+    throw OptionError("size_mm", "must be a positive number of mm (got " + detail::short_number(size_mm) + ")");
+  }
+  if (!(width_mm >= 0) || !std::isfinite(width_mm)) {
+    throw OptionError("width_mm", "must be a positive number of mm, or 0 to pick one (got " +
+                                      detail::short_number(width_mm) + ")");
+  }
+  if (labels.empty() == (auto_k <= 0)) throw OptionError("labels", "give either labels or auto_k > 0, not both");
   param.validate();
   unfold.validate();
   plan.validate();
@@ -43,68 +59,77 @@ double default_width(const Mesh& mesh, const Decomposition& d, const Parameteriz
   return width;
 }
 
-PipelineResult run_pipeline(const Mesh& input, const PipelineOptions& o) {
-  o.validate();
-  using clock = std::chrono::steady_clock;
-  const auto t0 = clock::now();
-  auto lap = [](clock::time_point since) { return std::chrono::duration<double>(clock::now() - since).count(); };
-  auto start = [&](const char* stage) {
-    if (o.stage_started) o.stage_started(stage);
-    return clock::now();
-  };
-  PipelineResult r;
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// The input scaled so the largest side of its bounding box is `size_mm`.
+void scale_to_size(const Mesh& input, double size_mm, PipelineResult& r) {
   r.mesh = input;
   const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(r.mesh);
   const double largest = std::max({box.xmax() - box.xmin(), box.ymax() - box.ymin(), box.zmax() - box.zmin()});
   if (!(largest > 0)) throw Error("the mesh has no extent");
-  r.scale = o.size_mm / largest;
+  r.scale = size_mm / largest;
   scale_mesh(r.mesh, r.scale);
+}
 
-  auto t = start("decompose");
-  if (!o.labels.empty()) {
-    r.decomposition = decompose(r.mesh, o.labels);
-  } else {
-    r.decomposition = auto_decompose(r.mesh, o.auto_k).decomposition;
-  }
-  r.seconds["decomposition"] = lap(t);
-  {
-    // Order, windings and passing points can be checked before the long parameterization.
-    SpiralOptions early = o.spiral;
-    early.width = o.width_mm > 0 ? o.width_mm : 1;
-    early.validate(r.decomposition);
-  }
+void decompose_stage(const PipelineOptions& o, PipelineResult& r) {
+  r.decomposition = o.labels.empty() ? auto_decompose(r.mesh, o.auto_k).decomposition : decompose(r.mesh, o.labels);
+  // Order, windings and passing points can be checked before the long parameterization; a bad
+  // order is named as such, before a width is picked from it.
+  SpiralOptions early = o.spiral;
+  early.width = o.width_mm > 0 ? o.width_mm : 1;
+  early.validate(r.decomposition);
+}
 
-  t = start("param");
-  r.param = parameterize(r.mesh, r.decomposition, o.param);
-  r.seconds["param"] = lap(t);
-
-  t = start("spiral");
+void spiral_stage(const PipelineOptions& o, PipelineResult& r) {
   SpiralOptions so = o.spiral;
-  so.width = o.width_mm > 0 ? o.width_mm : 1; // checked for real once the default is known
-  so.validate(r.decomposition); // before picking a width: a bad --order is named as such
-  const std::vector<int> order = so.order.empty() ? default_order(r.decomposition) : so.order;
-  so.order = order;
-  r.width_mm = o.width_mm > 0 ? o.width_mm : default_width(r.mesh, r.decomposition, r.param, order);
+  so.order = so.order.empty() ? default_order(r.decomposition) : so.order;
+  r.width_mm = o.width_mm > 0 ? o.width_mm : default_width(r.mesh, r.decomposition, r.param, so.order);
   so.width = r.width_mm;
   r.spiral = make_spiral(r.mesh, r.decomposition, r.param, so);
-  r.seconds["spiral"] = lap(t);
+}
 
-  t = start("ribbon");
+void ribbon_stage(PipelineResult& r) {
   r.ribbon = make_ribbon(r.mesh, r.decomposition, r.param, r.spiral);
   r.ribbon_metrics = measure_ribbon(r.ribbon, r.mesh, 20000, r.decomposition.face_cylinder);
-  r.seconds["ribbon"] = lap(t);
+}
 
-  t = start("unfold");
+void unfold_stage(const PipelineOptions& o, PipelineResult& r) {
   UnfoldOptions uo = o.unfold;
-  // Room for the seam allowance of both neighbours.
-  uo.margin += 2 * offset_outline_reach * o.plan.seam_allowance;
+  uo.margin += 2 * offset_outline_reach * o.plan.seam_allowance; // room for both neighbours' allowance
   r.layout = unfold(r.ribbon, uo);
-  r.seconds["unfold"] = lap(t);
+}
 
-  t = start("plan");
-  r.plan = make_cut_plan(r.ribbon, r.layout, o.plan);
-  r.seconds["plan"] = lap(t);
-  r.seconds["total"] = lap(t0);
+} // namespace
+
+PipelineResult run_pipeline(const Mesh& input, const PipelineOptions& o) {
+  o.validate();
+  const auto t0 = Clock::now();
+  PipelineResult r;
+  scale_to_size(input, o.size_mm, r);
+
+  // Runs one stage, timed under `key`; false once the stage after which to stop has run.
+  auto run = [&](PipelineStage stage, const char* key, auto&& work) {
+    if (o.stage_started) o.stage_started(stage_name(stage));
+    const auto t = Clock::now();
+    work();
+    r.seconds[key] = seconds_since(t);
+    return stage != o.stop_after;
+  };
+  [&] {
+    if (!run(PipelineStage::decompose, "decomposition", [&] { decompose_stage(o, r); })) return;
+    if (!run(PipelineStage::param, "param", [&] { r.param = parameterize(r.mesh, r.decomposition, o.param); })) return;
+    if (!run(PipelineStage::spiral, "spiral", [&] { spiral_stage(o, r); })) return;
+    if (!run(PipelineStage::ribbon, "ribbon", [&] { ribbon_stage(r); })) return;
+    if (!run(PipelineStage::unfold, "unfold", [&] { unfold_stage(o, r); })) return;
+    run(PipelineStage::plan, "plan", [&] { r.plan = make_cut_plan(r.ribbon, r.layout, o.plan); });
+  }();
+  r.seconds["total"] = seconds_since(t0);
   return r;
 }
 

@@ -16,6 +16,12 @@
 
 namespace zipit {
 
+/// The stages of run_pipeline(), in order.
+enum class PipelineStage { decompose, param, spiral, ribbon, unfold, plan };
+
+/// "decompose", "param", ...: the names stage_started() reports.
+const char* stage_name(PipelineStage stage);
+
 struct PipelineOptions {
   double size_mm = 500;   ///< the mesh is scaled so its bounding box's largest side is this long
   /// Ribbon width in mm; 0 picks default_width().
@@ -26,9 +32,13 @@ struct PipelineOptions {
   ParamOptions param;
   UnfoldOptions unfold;
   PlanOptions plan;
-  /// Called when a stage starts ("decompose", "param", "spiral", "ribbon", "unfold", "plan").
+  /// The last stage to run; the result's later fields stay empty (`zipit make --stop-after`).
+  PipelineStage stop_after = PipelineStage::plan;
+  /// Called when a stage starts, with stage_name() of it.
   std::function<void(const std::string& stage)> stage_started;
-  void validate() const; ///< throws zipit::Error
+  /// Throws zipit::OptionError naming the field ("size_mm", "width_mm", "labels", "spiral.windings",
+  /// ...), after checking the nested options' own validate().
+  void validate() const;
 };
 
 struct PipelineResult {

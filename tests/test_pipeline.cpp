@@ -1,0 +1,84 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "zipit/mesh/error.hpp"
+#include "zipit/mesh/shapes.hpp"
+#include "zipit/pipeline/pipeline.hpp"
+
+using namespace zipit;
+
+namespace {
+
+PipelineOptions t_options(const TShape& tee) {
+  PipelineOptions o;
+  o.labels = tee.labels;
+  o.size_mm = 300;
+  return o;
+}
+
+// The option path an OptionError names, or "" when `f` throws something else or nothing.
+template <class F> std::string option_named(F&& f) {
+  try {
+    f();
+  } catch (const OptionError& e) {
+    return e.option();
+  } catch (...) {
+  }
+  return "";
+}
+
+} // namespace
+
+TEST_CASE("pipeline: stop_after runs the stages up to it and leaves the later results empty", "[pipeline]") {
+  const TShape tee = make_t_shape();
+  PipelineOptions o = t_options(tee);
+  std::vector<std::string> started;
+  o.stage_started = [&](const std::string& stage) { started.push_back(stage); };
+
+  o.stop_after = PipelineStage::param;
+  const PipelineResult param_only = run_pipeline(tee.mesh, o);
+  CHECK(started == std::vector<std::string>{"decompose", "param"});
+  CHECK(param_only.param.flipped == 0);
+  CHECK(param_only.param.cylinders.size() == 3);
+  CHECK(param_only.spiral.points.empty());
+  CHECK(param_only.seconds.count("spiral") == 0);
+
+  started.clear();
+  o.stop_after = PipelineStage::spiral;
+  const PipelineResult curve = run_pipeline(tee.mesh, o);
+  CHECK(started == std::vector<std::string>{"decompose", "param", "spiral"});
+  CHECK(curve.spiral.length > 0);
+  CHECK(curve.width_mm > 0);
+  CHECK(curve.ribbon.vertices.empty());
+  CHECK(curve.layout.pieces.empty());
+  CHECK(curve.plan.sheets.empty());
+
+  started.clear();
+  o.stop_after = PipelineStage::plan;
+  const PipelineResult whole = run_pipeline(tee.mesh, o);
+  CHECK(started.size() == 6);
+  CHECK(whole.spiral.length == curve.spiral.length); // stopping early changes nothing before
+  CHECK_FALSE(whole.plan.sheets.empty());
+  CHECK(whole.seconds.count("plan") == 1);
+}
+
+TEST_CASE("pipeline: bad options are named by the library's field paths", "[pipeline][errors]") {
+  const TShape tee = make_t_shape();
+  PipelineOptions o = t_options(tee);
+  o.size_mm = -1;
+  CHECK(option_named([&] { o.validate(); }) == "size_mm");
+  o = t_options(tee);
+  o.width_mm = std::nan("");
+  CHECK(option_named([&] { o.validate(); }) == "width_mm");
+  o = t_options(tee);
+  o.auto_k = 3; // and labels
+  CHECK(option_named([&] { o.validate(); }) == "labels");
+  o = t_options(tee);
+  o.spiral.order = {0, 0, 1};
+  CHECK(option_named([&] { run_pipeline(tee.mesh, o); }) == "spiral.order");
+  // What() spells the path too, so a library user sees which field it was.
+  o = t_options(tee);
+  o.size_mm = 0;
+  REQUIRE_THROWS_WITH(o.validate(), Catch::Matchers::StartsWith("size_mm: "));
+}
