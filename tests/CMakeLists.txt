@@ -66,3 +66,18 @@ add_test(NAME consumer_find_package
            -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
            -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 900)
+
+# No module includes a module its CMake target does not link, and no header cycle.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME include_layering
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_includes.py ${PROJECT_SOURCE_DIR})
+
+# zipit make writes exactly the reference bytes on the T, the torus and cow --auto 6 (hashes in
+# tests/reference/make_reference.sha256; a change that alters outputs on purpose updates them
+# with `make_reference.py build/bin/zipit --update` and says why).
+if(TARGET zipit_cli)
+  add_test(NAME make_reference
+           COMMAND ${CMAKE_COMMAND} -E env ZIPIT_DATA_DIR=${ZIPIT_DATA_DIR}
+                   ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/reference/make_reference.py $<TARGET_FILE:zipit_cli>)
+  set_tests_properties(make_reference PROPERTIES FIXTURES_REQUIRED cgal_meshes TIMEOUT 300)
+endif()
