@@ -7,21 +7,15 @@
 
 #include <Eigen/Core>
 
-#include "zipit/param/constraints.hpp"
 #include "zipit/decompose/decomposition.hpp"
+#include "zipit/param/constraints.hpp"
+#include "zipit/param/initial_parameterization.hpp"
+#include "zipit/param/symmetric_dirichlet_solver.hpp"
 
 namespace zipit {
 
-enum class ParamSolver {
-  newton, ///< projected Newton: per-triangle Hessians of the symmetric Dirichlet energy made PSD
-  slim    ///< SLIM: local-global with reweighted proxy (Rabinovich et al. 2017)
-};
-
-/// One line per iteration for progress displays.
-struct ParamProgress {
-  int iteration;
-  double energy; ///< normalized: divided by the total area, 4 for an isometry
-};
+using ParamSolver = SolverMethod;
+using ParamProgress = SolverProgress;
 
 struct ParamOptions {
   ParamSolver solver = ParamSolver::newton;
@@ -31,8 +25,11 @@ struct ParamOptions {
   /// Called after every iteration; may be empty.
   std::function<void(const ParamProgress&)> progress;
 
-  /// Throws zipit::Error for non-positive iteration counts or tolerances.
+  /// Throws zipit::OptionError naming param.max_iterations (< 0) or param.relative_tolerance
+  /// (not positive).
   void validate() const;
+  /// The optimizer's options (these fields, unvalidated).
+  SolverOptions solver_options() const;
 };
 
 struct CylinderParam {
@@ -56,12 +53,6 @@ struct Parameterization {
   std::size_t constraint_rows = 0, redundant_rows = 0, free_variables = 0;
   double seconds_elimination = 0, seconds_init = 0, seconds_solve = 0;
 };
-
-/// Feasible flip-free start: every cylinder on a rectangle by uniform Tutte weights with the seam
-/// periodic (orbifold-Tutte style), loops horizontal and transition edges of one common length so
-/// Int holds, then scaled uniformly to the best isometric fit (not scaled when a triangle came out
-/// degenerate, see parameterize()). Returns the stacked X.
-Eigen::VectorXd initial_parameterization(const Decomposition& decomposition, const UvLayout& layout);
 
 /// The whole stage: constraints, elimination, initialization, optimization. Throws zipit::Error
 /// naming the cylinder and a mesh face when the start is not flip-free: that happens (in double

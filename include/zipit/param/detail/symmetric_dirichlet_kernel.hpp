@@ -1,7 +1,7 @@
 #pragma once
 // Per-triangle pieces of the symmetric Dirichlet energy shared by the energy functions and the
 // solvers: uv edge matrices, the closed-form 2x2 SVD, gradient and (projected) Hessian with
-// respect to J, and the flip-free step of one triangle.
+// respect to J, SLIM's proxy, and the flip-free step of one triangle.
 #include <array>
 #include <cmath>
 #include <limits>
@@ -85,6 +85,27 @@ inline void symmetric_dirichlet_derivatives(const Eigen::Matrix2d& J, bool proje
     const double l = project ? std::max(lambda[k], 0.0) : lambda[k];
     hess += l * q[k] * q[k].transpose();
   }
+}
+
+/// Gradient and Hessian (vec as above) of SLIM's proxy |W (J - R)|^2 (Rabinovich et al. 2017),
+/// with R = U V^T and W = U diag(w_i) U^T, w_i^2 = (s_i + 1)(s_i^2 + 1) / s_i^3: the weights for
+/// which the proxy's gradient at J is that of D (both are U diag(2 s_i - 2 / s_i^3) V^T).
+inline void slim_proxy_derivatives(const Eigen::Matrix2d& J, Eigen::Vector4d& grad, Eigen::Matrix4d& hess) {
+  const Svd2 s = svd2(J);
+  Eigen::Vector2d wi;
+  for (int k = 0; k < 2; ++k) {
+    const double sk = k == 0 ? s.s1 : s.s2;
+    wi[k] = std::sqrt((sk + 1) * (sk * sk + 1) / (sk * sk * sk));
+  }
+  const Eigen::Matrix2d W = s.U * wi.asDiagonal() * s.U.transpose();
+  const Eigen::Matrix2d WtW = W.transpose() * W;
+  const Eigen::Matrix2d R = s.U * s.V.transpose();
+  hess.setZero();
+  for (int a = 0; a < 2; ++a)
+    for (int c = 0; c < 2; ++c)
+      for (int b = 0; b < 2; ++b) hess(2 * a + b, 2 * c + b) = 2 * WtW(a, c);
+  const Eigen::Matrix2d G = 2 * WtW * (J - R);
+  grad = Eigen::Vector4d(G(0, 0), G(0, 1), G(1, 0), G(1, 1));
 }
 
 /// d vec(J) / d (x0, y0, x1, y1, x2, y2) for J = [u1 - u0, u2 - u0] M.

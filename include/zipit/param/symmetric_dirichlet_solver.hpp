@@ -1,0 +1,112 @@
+#pragma once
+// Minimizes the symmetric Dirichlet energy of a SymmetricDirichletProblem over its unknowns z,
+// flip-free from a flip-free start: projected Newton or SLIM for the direction, then a line
+// search that never leaves the flip-free region (paper section 3.2).
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "zipit/param/detail/reduced_hessian.hpp"
+#include "zipit/param/sparse_cholesky.hpp"
+#include "zipit/param/symmetric_dirichlet_problem.hpp"
+
+namespace zipit {
+
+enum class SolverMethod {
+  newton, ///< projected Newton: per-triangle Hessians of the symmetric Dirichlet energy made PSD
+  slim    ///< SLIM: local-global with reweighted proxy (Rabinovich et al. 2017)
+};
+
+/// Reported after every iteration, for progress displays.
+struct SolverProgress {
+  int iteration;
+  double energy; ///< normalized: divided by the total area, 4 for an isometry
+};
+
+struct SolverOptions {
+  SolverMethod method = SolverMethod::newton;
+  /// solve() stops after this many iterations (>= 0), counting those step() made before.
+  int max_iterations = 200;
+  /// Converged when one iteration lowers the energy by less than this fraction (> 0).
+  double relative_tolerance = 1e-6;
+  /// Called after every iteration; may be empty.
+  std::function<void(const SolverProgress&)> progress;
+
+  /// Throws zipit::OptionError naming `<prefix>.max_iterations` or `<prefix>.relative_tolerance`.
+  void validate(const std::string& prefix = "solver") const;
+};
+
+/// Why the solver stopped.
+enum class SolverStop {
+  small_decrease, ///< the last iteration lowered the energy by less than relative_tolerance
+  stationary,     ///< the model's gradient in z vanished: nothing moved
+  no_descent,     ///< the direction does not descend: a minimum to round-off, nothing moved
+  no_decrease,    ///< the line search found no lower energy along the direction, nothing moved
+  max_iterations  ///< solve() ran out of iterations (the only stop that is not convergence)
+};
+
+/// What one step() did.
+struct SolverStep {
+  bool moved = false;              ///< z moved to a lower energy: one more iteration
+  std::optional<SolverStop> stop;  ///< set when this step converged (never max_iterations)
+  double energy = 0;               ///< after the step
+  double step_length = 0;          ///< alpha along the direction; 0 when nothing moved
+  double flip_free_step = 0;       ///< largest alpha before a triangle flips (may be +infinity)
+};
+
+struct SolverResult {
+  int iterations = 0;                  ///< iterations that moved
+  bool converged = false;              ///< any stop but max_iterations
+  SolverStop stop = SolverStop::max_iterations;
+  double initial_energy = 0, energy = 0;
+  std::vector<double> energy_history;  ///< the start's energy first, then one per iteration
+};
+
+/// Keeps the problem by reference: it must outlive the solver. The factorization's symbolic
+/// analysis is done once and reused by every step.
+class SymmetricDirichletSolver {
+public:
+  /// Throws zipit::OptionError for bad options and zipit::Error for an inconsistent problem or a
+  /// start (X = N z + x0) with a flipped or degenerate triangle, where the energy is infinite.
+  SymmetricDirichletSolver(const SymmetricDirichletProblem& problem, Eigen::VectorXd z,
+                           SolverOptions options = {});
+
+  /// One iteration: the method's direction, then the flip-free line search (max step from
+  /// det J = 0, Armijo backtracking, then doubling while the energy keeps falling).
+  SolverStep step();
+  /// Steps until a step converges or max_iterations iterations have been made in all.
+  SolverResult solve();
+
+  const Eigen::VectorXd& z() const { return z_; }
+  const Eigen::VectorXd& uv() const { return X_; } ///< X = N z + x0, kept updated with z
+  double energy() const { return energy_; }
+  int iterations() const { return iterations_; }
+  const std::vector<double>& energy_history() const { return history_; }
+  const SymmetricDirichletProblem& problem() const { return problem_; }
+
+private:
+  struct LineSearch {
+    double alpha, energy, flip_free;
+  };
+  void assemble_model();
+  bool factorize_model();
+  LineSearch line_search(const Eigen::VectorXd& dX, double slope) const;
+  SolverStep accept(const Eigen::VectorXd& dz, const Eigen::VectorXd& dX, const LineSearch& search);
+  SolverStep stay(SolverStop why, double flip_free = 0) const;
+
+  const SymmetricDirichletProblem& problem_;
+  SolverOptions options_;
+  Eigen::VectorXd z_, X_;
+  double energy_ = 0;
+  int iterations_ = 0;
+  std::vector<double> history_;
+  detail::ReducedHessian hessian_;
+  SparseCholesky cholesky_;
+  bool analyzed_ = false;
+  Eigen::VectorXd grad_, model_grad_; ///< in X: the energy's and the model's (SLIM's proxy)
+};
+
+} // namespace zipit
