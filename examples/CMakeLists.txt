@@ -12,7 +12,7 @@ if(ZIPIT_BUILD_TESTS)
   add_test(NAME example_parameterize_mesh COMMAND example_parameterize_mesh)
 endif()
 
-foreach(example spiral_on_tube t_shape_end_to_end own_ribbon readme_sample)
+foreach(example spiral_on_tube t_shape_end_to_end own_ribbon readme_sample flatten_disk)
   add_executable(example_${example} ${example}.cpp)
   target_link_libraries(example_${example} PRIVATE zipit::zipit)
   if(ZIPIT_BUILD_TESTS)

@@ -1,9 +1,12 @@
 #include <catch2/catch.hpp>
 
 #include <atomic>
+#include <string>
+#include <vector>
 
 #include "zipit/param/detail/openmp_inline.hpp"
 #include "zipit/param/parameterization.hpp"
+#include "zipit/param/sparse_cholesky.hpp"
 #include "zipit/mesh/shapes.hpp"
 
 // libgomp's entry point for `#pragma omp parallel`, which zipit defines when it inlines regions.
@@ -59,4 +62,30 @@ TEST_CASE("openmp inlining: CHOLMOD's factorizations run their regions inline", 
   // to CHOLMOD), the count would not move.
   CHECK(zipit::detail::inlined_openmp_regions() > before);
   CHECK(p.energy == Approx(4).epsilon(1e-6));
+}
+
+TEST_CASE("openmp inlining: SparseCholesky used alone runs CHOLMOD's regions inline", "[openmp][optimizer]") {
+  if (!zipit::detail::openmp_inlining_built()) {
+    WARN("built without CHOLMOD or with ZIPIT_INLINE_OPENMP_REGIONS off: nothing to check");
+    return;
+  }
+  // A grid Laplacian plus the identity (lower triangle): large enough for supernodes.
+  const int side = 60;
+  std::vector<Eigen::Triplet<double>> lower;
+  auto at = [](int i, int j) { return Eigen::Index(i + side * j); };
+  for (int j = 0; j < side; ++j) {
+    for (int i = 0; i < side; ++i) {
+      lower.emplace_back(at(i, j), at(i, j), 5.0);
+      if (i + 1 < side) lower.emplace_back(at(i + 1, j), at(i, j), -1.0);
+      if (j + 1 < side) lower.emplace_back(at(i, j + 1), at(i, j), -1.0);
+    }
+  }
+  Eigen::SparseMatrix<double> A(side * side, side * side);
+  A.setFromTriplets(lower.begin(), lower.end());
+  zipit::SparseCholesky cholesky;
+  REQUIRE(std::string(zipit::SparseCholesky::backend()) == "cholmod");
+  const std::size_t before = zipit::detail::inlined_openmp_regions();
+  cholesky.analyze(A);
+  REQUIRE(cholesky.factorize(A));
+  CHECK(zipit::detail::inlined_openmp_regions() > before);
 }

@@ -44,6 +44,19 @@ int start_flips(const Decomposition& d) {
   return flipped_triangles(rest_triangles(d, layout), initial_parameterization(d, layout));
 }
 
+// Random Jacobians near the identity with det J >= 0.2, up to 20 of them.
+std::vector<Eigen::Matrix2d> orientation_preserving_jacobians(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-0.6, 0.6);
+  std::vector<Eigen::Matrix2d> found;
+  for (int trial = 0; trial < 20; ++trial) {
+    Eigen::Matrix2d J;
+    J << 1 + u(rng), u(rng), u(rng), 1 + u(rng);
+    if (J.determinant() >= 0.2) found.push_back(J);
+  }
+  return found;
+}
+
 } // namespace
 
 TEST_CASE("constraints: C N = 0, N has full rank and the free count is 2n - rank C", "[constraints]") {
@@ -74,12 +87,7 @@ TEST_CASE("constraints: C N = 0, N has full rank and the free count is 2n - rank
 }
 
 TEST_CASE("symmetric dirichlet: gradient and Hessian match finite differences", "[param]") {
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> u(-0.6, 0.6);
-  for (int trial = 0; trial < 20; ++trial) {
-    Eigen::Matrix2d J;
-    J << 1 + u(rng), u(rng), u(rng), 1 + u(rng);
-    if (J.determinant() < 0.2) continue;
+  for (const Eigen::Matrix2d& J : orientation_preserving_jacobians(7)) {
     Eigen::Vector4d g;
     Eigen::Matrix4d H, Hp;
     detail::symmetric_dirichlet_derivatives(J, false, g, H);
@@ -111,6 +119,20 @@ TEST_CASE("symmetric dirichlet: gradient and Hessian match finite differences", 
     Xp[2 * rest.corners[0][std::size_t(local / 2)] + local % 2] += 1.0;
     const Eigen::Matrix2d dJ = triangle_jacobian(rest, 0, Xp) - triangle_jacobian(rest, 0, X);
     for (int k = 0; k < 4; ++k) REQUIRE(dJ(k / 2, k % 2) == Approx(B(k, local)).margin(1e-12));
+  }
+}
+
+TEST_CASE("symmetric dirichlet: SLIM's proxy has the energy's gradient", "[param][optimizer]") {
+  const std::vector<Eigen::Matrix2d> jacobians = orientation_preserving_jacobians(11);
+  REQUIRE(jacobians.size() > 10);
+  for (const Eigen::Matrix2d& J : jacobians) {
+    Eigen::Vector4d g, proxy_g;
+    Eigen::Matrix4d h, proxy_h;
+    detail::symmetric_dirichlet_derivatives(J, true, g, h);
+    detail::slim_proxy_derivatives(J, proxy_g, proxy_h);
+    REQUIRE((proxy_g - g).norm() < 1e-9 * g.norm() + 1e-12);
+    // The proxy is a weighted least-squares term: its Hessian is positive definite.
+    REQUIRE(Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d>(proxy_h).eigenvalues().minCoeff() > 0);
   }
 }
 
@@ -298,4 +320,22 @@ TEST_CASE("parameterization: a long thin strip along a loop is refused naming th
   REQUIRE_THROWS_WITH(parameterize(tube, long_strip),
                       Catch::Matchers::Contains("cylinder 0") && Catch::Matchers::Contains("squeezed flat") &&
                           Catch::Matchers::Contains("strip"));
+}
+
+TEST_CASE("parameterization: bad options are refused by the library's option names", "[param][errors]") {
+  const Mesh tube = make_tube({1.0, 2.0, 8});
+  const Decomposition d = decompose(tube, std::vector<int>(tube.number_of_faces(), 0));
+  ParamOptions negative;
+  negative.max_iterations = -1;
+  REQUIRE_THROWS_AS(parameterize(tube, d, negative), OptionError);
+  REQUIRE_THROWS_WITH(parameterize(tube, d, negative), "param.max_iterations: must be >= 0");
+  ParamOptions zero;
+  zero.relative_tolerance = 0;
+  try {
+    zero.validate();
+    FAIL("relative_tolerance = 0 accepted");
+  } catch (const OptionError& e) {
+    CHECK(e.option() == "param.relative_tolerance");
+    CHECK(e.problem() == "must be positive");
+  }
 }

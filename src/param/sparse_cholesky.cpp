@@ -62,6 +62,13 @@ using Backend = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower>
 } // namespace
 
 struct SparseCholesky::Factorization {
+  Factorization() {
+#ifdef ZIPIT_HAVE_CHOLMOD
+    // A failed factorization is reported by factorize(), not printed: the library never writes
+    // to stderr (the solvers expect failures while they shift an indefinite Hessian).
+    solver.cholmod().print = 0;
+#endif
+  }
   Backend solver;
 };
 
