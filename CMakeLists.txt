@@ -39,7 +39,7 @@ zipit_module(mesh DEPENDS Eigen3::Eigen CGAL::CGAL SOURCES
   src/mesh/mesh_io.cpp src/mesh/eigen_adapters.cpp src/mesh/topology.cpp src/mesh/shapes.cpp)
 zipit_module(decompose DEPENDS zipit::mesh SOURCES
   src/decompose/labels.cpp src/decompose/segmentation_view.cpp src/decompose/decomposition.cpp
-  src/decompose/auto_decompose.cpp)
+  src/decompose/auto_decompose.cpp src/decompose/interface_copies.cpp)
 zipit_module(param DEPENDS zipit::decompose SOURCES
   src/param/constraints.cpp src/param/symmetric_dirichlet.cpp src/param/parameterization.cpp
   src/param/openmp_inline.cpp)

@@ -1,10 +1,9 @@
 #include "zipit/param/constraints.hpp"
 
-#include "zipit/decompose/detail/far_loop.hpp"
+#include "zipit/decompose/interface_copies.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 
 namespace zipit {
 
@@ -52,19 +51,11 @@ ConstraintSystem build_constraints(const Mesh& mesh, const Decomposition& d) {
   }
   // [Int] eq. 4 per interface edge u -> v (P's side): the copies' edge vectors are opposite,
   // x^P_v - x^P_u + x^Q_v - x^Q_u = 0.
-  std::vector<std::unordered_map<std::size_t, std::size_t>> position(d.cylinders.size());
-  for (const Cylinder& c : d.cylinders) {
-    if (c.far_loop.kind == LoopKind::transition) position[c.label] = detail::far_loop_positions(c);
-  }
-  for (const Interface& arc : d.interfaces) {
-    const int P = arc.cylinder_a, Q = arc.cylinder_b;
-    const CutCylinder &cp = d.cylinders[P].cut, &cq = d.cylinders[Q].cut;
-    for (Halfedge h : arc.halfedges) {
-      const std::size_t kp = position[P].at(h.idx());
-      // In Q the same edge is walked the other way, from v to u.
-      const std::size_t kq = position[Q].at(mesh.opposite(h).idx());
-      const Vertex pu = cp.far_loop[kp], pv = cp.far_loop[kp + 1];
-      const Vertex qv = cq.far_loop[kq], qu = cq.far_loop[kq + 1];
+  const std::vector<std::vector<InterfaceEdgeCopies>> copies = interface_edge_copies(mesh, d);
+  for (std::size_t i = 0; i < d.interfaces.size(); ++i) {
+    const int P = d.interfaces[i].cylinder_a, Q = d.interfaces[i].cylinder_b;
+    for (const InterfaceEdgeCopies& e : copies[i]) {
+      const Vertex pu = e.a[0], pv = e.a[1], qu = e.b[0], qv = e.b[1];
       for (int axis = 0; axis < 2; ++axis) {
         s.rows.push_back({ConstraintKind::intr, P,
                           {{L.x(P, pv) + axis, 1.0}, {L.x(P, pu) + axis, -1.0},
