@@ -40,9 +40,13 @@ zipit_module(mesh DEPENDS Eigen3::Eigen CGAL::CGAL SOURCES
 zipit_module(decompose DEPENDS zipit::mesh SOURCES
   src/decompose/labels.cpp src/decompose/segmentation_view.cpp src/decompose/decomposition.cpp
   src/decompose/auto_decompose.cpp src/decompose/interface_copies.cpp)
-zipit_module(param DEPENDS zipit::decompose SOURCES
+# The checked hand-off from the parameterization to the later stages (needs only the mesh, so
+# a caller's own charts go straight to the spiral).
+zipit_module(atlas DEPENDS zipit::mesh SOURCES
+  src/atlas/cylinder_atlas.cpp)
+zipit_module(param DEPENDS zipit::decompose zipit::atlas SOURCES
   src/param/constraints.cpp src/param/symmetric_dirichlet.cpp src/param/parameterization.cpp
-  src/param/openmp_inline.cpp)
+  src/param/openmp_inline.cpp src/param/cylinder_atlas_from_param.cpp)
 zipit_module(spiral DEPENDS zipit::param SOURCES
   src/spiral/uv_locator.cpp src/spiral/spiral.cpp)
 zipit_module(ribbon DEPENDS zipit::spiral SOURCES

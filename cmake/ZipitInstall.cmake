@@ -1,7 +1,8 @@
 # Install rules and the exported CMake package: downstream projects call
 #   find_package(zipit CONFIG REQUIRED)  and link  zipit::zipit  (everything) or single stages:
-#   zipit::mesh, zipit::decompose, zipit::param, zipit::spiral, zipit::ribbon, zipit::unfold,
-#   zipit::plan. zipit_openmp_hook is not installed (see the top-level CMakeLists.txt).
+#   zipit::mesh, zipit::decompose, zipit::atlas, zipit::param, zipit::spiral, zipit::ribbon,
+#   zipit::unfold, zipit::plan. zipit_openmp_hook is not installed (see the top-level
+#   CMakeLists.txt).
 include(CMakePackageConfigHelpers)
 
 set(ZIPIT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/zipit)
