@@ -47,13 +47,15 @@ zipit_module(atlas DEPENDS zipit::mesh SOURCES
 zipit_module(param DEPENDS zipit::decompose zipit::atlas SOURCES
   src/param/constraints.cpp src/param/symmetric_dirichlet.cpp src/param/parameterization.cpp
   src/param/openmp_inline.cpp src/param/cylinder_atlas_from_param.cpp)
-zipit_module(spiral DEPENDS zipit::param SOURCES
-  src/spiral/uv_locator.cpp src/spiral/spiral.cpp)
+zipit_module(spiral DEPENDS zipit::atlas SOURCES
+  src/spiral/uv_locator.cpp src/spiral/height_warp.cpp src/spiral/spiral_options.cpp
+  src/spiral/spiral.cpp)
 zipit_module(ribbon DEPENDS zipit::spiral SOURCES
   src/ribbon/ribbon.cpp src/ribbon/ribbon_boundary.cpp)
 zipit_module(unfold DEPENDS zipit::ribbon SOURCES
   src/unfold/unfold.cpp)
-zipit_module(plan DEPENDS zipit::unfold SOURCES
+# plan's pictures share the decomposition's colours and SVG text helpers.
+zipit_module(plan DEPENDS zipit::unfold zipit::decompose SOURCES
   src/plan/param_view.cpp src/plan/cut_plan.cpp src/plan/preview.cpp src/plan/fabrication.cpp)
 
 # zipit::zipit: the whole method behind one call (pipeline.hpp), and every stage with it.
@@ -65,7 +67,7 @@ set_target_properties(zipit PROPERTIES CXX_EXTENSIONS OFF POSITION_INDEPENDENT_C
 target_include_directories(zipit PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(zipit PUBLIC zipit::plan)
+target_link_libraries(zipit PUBLIC zipit::plan zipit::param)
 zipit_target_warnings(zipit)
 
 # SuiteSparse CHOLMOD, when found, factorizes the parameterization's Hessians faster than

@@ -6,11 +6,12 @@ int main() {
   zipit::TShape tee = zipit::make_t_shape();                        // or read_mesh + read_labels
   zipit::Decomposition d = zipit::decompose(tee.mesh, tee.labels);  // or auto_decompose(mesh, k)
   zipit::Parameterization p = zipit::parameterize(tee.mesh, d);     // Newton; options.solver = slim
+  zipit::CylinderAtlas atlas = zipit::cylinder_atlas_from_param(tee.mesh, d, p); // checked charts
 
   zipit::SpiralOptions curve;
   curve.width = 0.3;                                                // in mesh units
-  zipit::Spiral s = zipit::make_spiral(tee.mesh, d, p, curve);
-  zipit::Ribbon r = zipit::make_ribbon(tee.mesh, d, p, s);          // developable: no inner vertex
+  zipit::Spiral s = zipit::make_spiral(atlas, curve);
+  zipit::Ribbon r = zipit::make_ribbon(tee.mesh, atlas, s);         // developable: no inner vertex
 
   zipit::UnfoldOptions bed;
   bed.bed_width = bed.bed_height = 100;                             // same units as the mesh

@@ -15,10 +15,11 @@ int main() {
   // One label for every face: the whole tube is one cylinder with two open ends.
   const zipit::Decomposition d = zipit::decompose(mesh, std::vector<int>(mesh.number_of_faces(), 0));
   const zipit::Parameterization param = zipit::parameterize(mesh, d);
+  const zipit::CylinderAtlas atlas = zipit::cylinder_atlas_from_param(mesh, d, param);
 
   zipit::SpiralOptions options;
   options.windings = {6};
-  const zipit::Spiral spiral = zipit::make_spiral(mesh, d, param, options);
+  const zipit::Spiral spiral = zipit::make_spiral(atlas, options);
 
   double radius_error = 0;
   for (const zipit::SpiralPoint& p : spiral.points) {

@@ -7,6 +7,7 @@
 
 #include "zipit/decompose/decomposition.hpp"
 #include "zipit/mesh/error.hpp"
+#include "zipit/param/cylinder_atlas_from_param.hpp"
 #include "zipit/param/parameterization.hpp"
 #include "zipit/ribbon/ribbon_boundary.hpp"
 #include "zipit/ribbon/ribbon.hpp"
@@ -22,16 +23,18 @@ struct Pipeline {
   Mesh mesh;
   Decomposition decomposition;
   Parameterization param;
+  CylinderAtlas atlas;
   Spiral spiral;
   Ribbon ribbon;
 };
 
 Pipeline run(Mesh mesh, const std::vector<int>& labels, const SpiralOptions& so, const ParamOptions& po = {}) {
-  Pipeline p{std::move(mesh), {}, {}, {}, {}};
+  Pipeline p{std::move(mesh), {}, {}, {}, {}, {}};
   p.decomposition = decompose(p.mesh, labels);
   p.param = parameterize(p.mesh, p.decomposition, po);
-  p.spiral = make_spiral(p.mesh, p.decomposition, p.param, so);
-  p.ribbon = make_ribbon(p.mesh, p.decomposition, p.param, p.spiral);
+  p.atlas = cylinder_atlas_from_param(p.mesh, p.decomposition, p.param);
+  p.spiral = make_spiral(p.atlas, so);
+  p.ribbon = make_ribbon(p.mesh, p.atlas, p.spiral);
   return p;
 }
 
@@ -197,7 +200,7 @@ TEST_CASE("ribbon: a helix on a tube unfolds to one straight strip of the pitch'
     return worst;
   };
   Eigen::Vector2d o1, d1, o2, d2;
-  const double circumference = p.param.cylinders[0].width, pitch = o.length / 4;
+  const double circumference = p.atlas.chart(0).period, pitch = o.length / 4;
   const double strip = (left.back() - left.front()).norm();
   CHECK(strip > 2 * circumference);
   // Straight and parallel to 1e-5 (micrometres over the strip: the parameterization is an
@@ -245,6 +248,47 @@ TEST_CASE("ribbon: the T's ribbon is developable, unfolds exactly and fits the b
   tiny.bed_height = 12;
   tiny.margin = 1;
   CHECK_THROWS_WITH(unfold(p.ribbon, tiny), Catch::Contains("smaller than one triangle"));
+}
+
+TEST_CASE("ribbon boundary: the T's cycle, rulings and shared points come from the atlas", "[ribbon]") {
+  TShapeOptions to;
+  to.resolution = 8;
+  TShape t = make_t_shape(to);
+  SpiralOptions so;
+  so.width = 0.3;
+  const Pipeline p = run(std::move(t.mesh), t.labels, so);
+  const RibbonBoundary b = ribbon_boundary(p.atlas, p.spiral);
+  // Every curve sample once on each side, in curve order on the left and back on the right.
+  std::vector<int> left, right;
+  for (const RibbonVertex& v : b.cycle) {
+    if (v.side == RibbonSide::left) left.push_back(v.curve_point);
+    if (v.side == RibbonSide::right) right.push_back(v.curve_point);
+  }
+  REQUIRE(left.size() == p.spiral.points.size());
+  REQUIRE(right.size() == p.spiral.points.size());
+  CHECK(std::is_sorted(left.begin(), left.end()));
+  CHECK(std::is_sorted(right.rbegin(), right.rend()));
+  CHECK(b.periods == p.spiral.period);
+  // The spiral's rulings, then rulings across the interfaces.
+  CHECK(b.rulings.size() > p.spiral.rulings.size());
+  // One shared point per interface point (the T's pairs of cylinders share one arc each), with
+  // the uv and position of its copies.
+  std::size_t points = 0;
+  for (const AtlasInterface& arc : p.atlas.interfaces()) points += arc.points.size();
+  REQUIRE(b.shared_points.size() == points);
+  for (const RibbonBoundary::SharedPoint& sp : b.shared_points) {
+    const AtlasChart &A = p.atlas.chart(sp.cylinder_a), &B = p.atlas.chart(sp.cylinder_b);
+    bool found = false;
+    for (const AtlasInterface& arc : p.atlas.interfaces()) {
+      if (arc.chart_a != sp.cylinder_a || arc.chart_b != sp.cylinder_b) continue;
+      for (const auto& [a, copy_b] : arc.points) {
+        const Point_3& q = A.mesh.point(a);
+        found = found || (A.uv[a.idx()] == sp.uv_a && B.uv[copy_b.idx()] == sp.uv_b &&
+                          sp.position == Eigen::Vector3d(q.x(), q.y(), q.z()));
+      }
+    }
+    CHECK(found);
+  }
 }
 
 TEST_CASE("ribbon: a user's own two-sided curve becomes a ribbon without the pipeline", "[ribbon]") {

@@ -4,6 +4,7 @@
 
 #include "zipit/decompose/decomposition.hpp"
 #include "zipit/mesh/error.hpp"
+#include "zipit/param/cylinder_atlas_from_param.hpp"
 #include "zipit/param/parameterization.hpp"
 #include "zipit/mesh/shapes.hpp"
 #include "zipit/spiral/spiral.hpp"
@@ -18,15 +19,23 @@ struct Prepared {
   Mesh mesh;
   Decomposition decomposition;
   Parameterization param;
+  CylinderAtlas atlas;
 };
 
 Prepared tee(int resolution = 10) {
   TShapeOptions o;
   o.resolution = resolution;
   TShape t = make_t_shape(o);
-  Prepared p{t.mesh, decompose(t.mesh, t.labels), {}};
+  Prepared p{t.mesh, decompose(t.mesh, t.labels), {}, {}};
   p.param = parameterize(p.mesh, p.decomposition);
+  p.atlas = cylinder_atlas_from_param(p.mesh, p.decomposition, p.param);
   return p;
+}
+
+// A tube as one cylinder with two open ends.
+CylinderAtlas tube_atlas(const Mesh& tube, const ParamOptions& po = {}) {
+  const Decomposition d = decompose(tube, std::vector<int>(tube.number_of_faces(), 0));
+  return cylinder_atlas_from_param(tube, d, parameterize(tube, d, po));
 }
 
 // The closest approach of the curve to itself between samples more than `exclude` apart along it.
@@ -60,10 +69,9 @@ double largest_step(const Spiral& s) {
 }
 
 bool on_loop(const Prepared& p, const SpiralPoint& q, bool open) {
-  const CylinderParam& cp = p.param.cylinders[std::size_t(q.cylinder)];
-  const Cylinder& c = p.decomposition.cylinders[std::size_t(q.cylinder)];
-  const double y = cp.uv[(open ? c.cut.open_loop : c.cut.far_loop)[0].idx()].y();
-  return std::abs(q.uv.y() - y) < 1e-9 * cp.width;
+  const AtlasChart& c = p.atlas.chart(q.cylinder);
+  const double y = c.uv[(open ? c.open_loop : c.far_loop)[0].idx()].y();
+  return std::abs(q.uv.y() - y) < 1e-9 * c.period;
 }
 
 } // namespace
@@ -71,15 +79,14 @@ bool on_loop(const Prepared& p, const SpiralPoint& q, bool open) {
 TEST_CASE("spiral: on an open tube the curve is a helix of the asked windings", "[spiral]") {
   TubeOptions o{1.3, 3.7, 64, 24, false};
   const Mesh tube = make_tube(o);
-  const Decomposition d = decompose(tube, std::vector<int>(tube.number_of_faces(), 0));
   ParamOptions po;
   po.relative_tolerance = 1e-12;
-  const Parameterization param = parameterize(tube, d, po);
+  const CylinderAtlas atlas = tube_atlas(tube, po);
   const double w = 5;
   SpiralOptions so;
   so.windings = {w};
   so.sample_spacing = 0.05;
-  const Spiral s = make_spiral(tube, d, param, so);
+  const Spiral s = make_spiral(atlas, so);
   REQUIRE(s.lines.size() == 1);
   REQUIRE(s.points.size() > 100);
   // Radius within 1% (the polygon's chords sit at most R (1 - cos(pi / 64)) inside).
@@ -115,15 +122,14 @@ TEST_CASE("spiral: on an open tube the curve is a helix of the asked windings", 
 TEST_CASE("spiral: windings follow the asked width on a tube", "[spiral]") {
   TubeOptions o{1.0, 4.0, 48, 0, false};
   const Mesh tube = make_tube(o);
-  const Decomposition d = decompose(tube, std::vector<int>(tube.number_of_faces(), 0));
-  const Parameterization param = parameterize(tube, d);
+  const CylinderAtlas atlas = tube_atlas(tube);
   SpiralOptions so;
   so.width = 0.5;
-  const Spiral s = make_spiral(tube, d, param, so);
-  CHECK(s.spacing_mean == Approx(0.5 / std::sqrt(1 - std::pow(0.5 / param.cylinders[0].width, 2))).epsilon(0.02));
+  const Spiral s = make_spiral(atlas, so);
+  CHECK(s.spacing_mean == Approx(0.5 / std::sqrt(1 - std::pow(0.5 / atlas.chart(0).period, 2))).epsilon(0.02));
   // The ruling joins points at the same x, so it is the winding distance along the axis; the
   // width asked for is the perpendicular distance between windings.
-  const double l = param.cylinders[0].width, h = param.cylinders[0].height, wn = s.windings[0];
+  const double l = atlas.chart(0).period, h = atlas.chart(0).height, wn = s.windings[0];
   CHECK(l * h / std::hypot(wn * l, h) == Approx(0.5).epsilon(1e-9));
 }
 
@@ -132,7 +138,7 @@ TEST_CASE("spiral: the T gets one connected curve from open end to open end", "[
   SpiralOptions so;
   so.width = 0.4;
   so.heights = SpiralHeights::surface;
-  const Spiral s = make_spiral(p.mesh, p.decomposition, p.param, so);
+  const Spiral s = make_spiral(p.atlas, so);
   const std::size_t n = p.decomposition.cylinders.size();
   REQUIRE(n == 3);
   REQUIRE(s.order.size() == n);
@@ -185,8 +191,8 @@ TEST_CASE("spiral: surface heights keep the windings apart where the parameter h
     surface.width = parameter.width = width;
     surface.heights = SpiralHeights::surface;
     parameter.heights = SpiralHeights::parameter;
-    const Spiral a = make_spiral(p.mesh, p.decomposition, p.param, surface);
-    const Spiral b = make_spiral(p.mesh, p.decomposition, p.param, parameter);
+    const Spiral a = make_spiral(p.atlas, surface);
+    const Spiral b = make_spiral(p.atlas, parameter);
     const double ca = closest_approach(a, 2 * width), cb = closest_approach(b, 2 * width);
     INFO("width " << width << ": closest " << ca / a.spacing_mean << " of the spacing with surface heights, "
                   << cb / b.spacing_mean << " with parameter heights");
@@ -207,14 +213,13 @@ TEST_CASE("spiral: surface heights keep the windings apart where the parameter h
 TEST_CASE("spiral: on an isometric tube surface heights are the parameter heights", "[spiral]") {
   TubeOptions o{1.0, 4.0, 48, 0, false};
   const Mesh tube = make_tube(o);
-  const Decomposition d = decompose(tube, std::vector<int>(tube.number_of_faces(), 0));
-  const Parameterization param = parameterize(tube, d);
+  const CylinderAtlas atlas = tube_atlas(tube);
   SpiralOptions surface, parameter;
   surface.width = parameter.width = 0.5;
   surface.heights = SpiralHeights::surface;
   parameter.heights = SpiralHeights::parameter;
-  const Spiral a = make_spiral(tube, d, param, surface);
-  const Spiral b = make_spiral(tube, d, param, parameter);
+  const Spiral a = make_spiral(atlas, surface);
+  const Spiral b = make_spiral(atlas, parameter);
   REQUIRE(a.points.size() == b.points.size());
   double worst = 0;
   for (std::size_t i = 0; i < a.points.size(); ++i) worst = std::max(worst, (a.points[i].position - b.points[i].position).norm());
@@ -228,14 +233,14 @@ TEST_CASE("spiral: order, windings and passing points change the curve as docume
   const Prepared p = tee(8);
   SpiralOptions base;
   base.width = 0.4;
-  const Spiral s0 = make_spiral(p.mesh, p.decomposition, p.param, base);
+  const Spiral s0 = make_spiral(p.atlas, base);
 
   SECTION("windings") {
     SpiralOptions o = base;
     o.windings = {2.5, 3.0, 1.5};
-    const Spiral s = make_spiral(p.mesh, p.decomposition, p.param, o);
+    const Spiral s = make_spiral(p.atlas, o);
     for (const SpiralLine& ln : s.lines) {
-      const double l = p.param.cylinders[std::size_t(ln.cylinder)].width;
+      const double l = p.atlas.chart(ln.cylinder).period;
       CHECK(std::abs(ln.end.x() - ln.start.x()) == Approx(o.windings[std::size_t(ln.cylinder)] * l).epsilon(1e-12));
       CHECK(ln.windings == o.windings[std::size_t(ln.cylinder)]);
     }
@@ -243,7 +248,7 @@ TEST_CASE("spiral: order, windings and passing points change the curve as docume
   SECTION("order") {
     SpiralOptions o = base;
     o.order = {s0.order[2], s0.order[1], s0.order[0]};
-    const Spiral s = make_spiral(p.mesh, p.decomposition, p.param, o);
+    const Spiral s = make_spiral(p.atlas, o);
     CHECK(s.order == o.order);
     CHECK(s.lines.front().cylinder == o.order[0]);
     CHECK(s.lines.back().cylinder == o.order[2]);
@@ -253,7 +258,7 @@ TEST_CASE("spiral: order, windings and passing points change the curve as docume
     for (double t : {0.2, 0.7}) {
       SpiralOptions o = base;
       o.passing = {t, 0.5};
-      const Spiral s = make_spiral(p.mesh, p.decomposition, p.param, o);
+      const Spiral s = make_spiral(p.atlas, o);
       CHECK(s.passing == o.passing);
       // The crossing sits at fraction t of the interface's 3D length (uv and 3D lengths agree to
       // the parameterization's distortion).
@@ -276,33 +281,50 @@ TEST_CASE("spiral: order, windings and passing points change the curve as docume
   }
 }
 
-TEST_CASE("spiral: impossible options are refused with a clear message", "[spiral]") {
+TEST_CASE("spiral: impossible options are refused with the option's name and a clear message", "[spiral]") {
   const Prepared p = tee(6);
+  using Catch::Contains;
   SpiralOptions o;
   o.width = 100;
-  CHECK_THROWS_WITH(make_spiral(p.mesh, p.decomposition, p.param, o), Catch::Contains("too wide for cylinder"));
+  CHECK_THROWS_WITH(make_spiral(p.atlas, o), Contains("spiral.width: ") && Contains("too wide for cylinder"));
   o.width = 0;
-  CHECK_THROWS_WITH(make_spiral(p.mesh, p.decomposition, p.param, o), Catch::Contains("width must be positive"));
+  CHECK_THROWS_WITH(make_spiral(p.atlas, o), Contains("spiral.width: ") && Contains("width must be positive"));
   o.width = 0.3;
   o.order = {0, 1, 7};
-  CHECK_THROWS_WITH(make_spiral(p.mesh, p.decomposition, p.param, o), Catch::Contains("cylinder 7, which does not exist"));
+  CHECK_THROWS_WITH(make_spiral(p.atlas, o), Contains("spiral.order: ") && Contains("cylinder 7, which does not exist"));
   o.order = {0, 0, 1};
-  CHECK_THROWS_WITH(make_spiral(p.mesh, p.decomposition, p.param, o), Catch::Contains("twice"));
+  CHECK_THROWS_WITH(make_spiral(p.atlas, o), Contains("spiral.order: ") && Contains("twice"));
   o.order.clear();
   o.windings = {1, -2, 1};
-  CHECK_THROWS_WITH(make_spiral(p.mesh, p.decomposition, p.param, o), Catch::Contains("must be positive"));
+  CHECK_THROWS_WITH(make_spiral(p.atlas, o), Contains("spiral.windings: ") && Contains("must be positive"));
   o.windings = {1, 2};
-  CHECK_THROWS_WITH(make_spiral(p.mesh, p.decomposition, p.param, o), Catch::Contains("3 cylinders"));
+  CHECK_THROWS_WITH(make_spiral(p.atlas, o), Contains("spiral.windings: ") && Contains("3 cylinders"));
   o.windings.clear();
   o.passing = {0.5};
-  CHECK_THROWS_WITH(make_spiral(p.mesh, p.decomposition, p.param, o), Catch::Contains("one per crossing"));
+  CHECK_THROWS_WITH(make_spiral(p.atlas, o), Contains("spiral.passing: ") && Contains("one per crossing"));
+  o.passing.clear();
+  o.sample_spacing = -1;
+  try {
+    make_spiral(p.atlas, o);
+    FAIL("a negative sample spacing was accepted");
+  } catch (const OptionError& e) {
+    CHECK(e.option() == "spiral.sample_spacing");
+    CHECK_THAT(e.problem(), Contains("positive"));
+    CHECK_THAT(e.problem(), !Contains("--"));
+  }
+  // The graph alone is enough to check an order before the parameterization exists.
+  o.sample_spacing = 0;
+  o.order = {2, 1, 0};
+  std::vector<std::vector<int>> path{{1}, {0, 2}, {1}}; // 0 - 1 - 2
+  CHECK_NOTHROW(o.validate(path));
+  o.order = {0, 2, 1};
+  CHECK_THROWS_WITH(o.validate(path), Contains("spiral.order: ") && Contains("do not touch"));
 }
 
 TEST_CASE("spiral: a Hamiltonian order is found or the graph is named", "[spiral]") {
-  Decomposition d;
-  d.cylinders.resize(4);
-  d.adjacency = {{1, 2, 3}, {0}, {0}, {0}}; // a star: no path visits all four
-  CHECK_THROWS_WITH(default_order(d), Catch::Contains("0: 1 2 3; 1: 0; 2: 0; 3: 0"));
-  d.adjacency = {{1}, {0, 2}, {1, 3}, {2}};
-  CHECK((default_order(d) == std::vector<int>{0, 1, 2, 3} || default_order(d) == std::vector<int>{3, 2, 1, 0}));
+  const std::vector<std::vector<int>> star{{1, 2, 3}, {0}, {0}, {0}}; // no path visits all four
+  CHECK_THROWS_WITH(default_order(star), Catch::Contains("0: 1 2 3; 1: 0; 2: 0; 3: 0"));
+  const std::vector<std::vector<int>> path{{1}, {0, 2}, {1, 3}, {2}};
+  CHECK((default_order(path) == std::vector<int>{0, 1, 2, 3} || default_order(path) == std::vector<int>{3, 2, 1, 0}));
+  CHECK_THROWS_AS(default_order(CylinderAtlas()), Error); // no charts
 }

@@ -269,8 +269,9 @@ int run_param(const std::string& mesh_path, int k, const std::string& labels_pat
   report["input"]["file"] = fs::path(mesh_path).filename().string();
 
   StagedOutputDir out(out_dir);
-  zipit::write_param_obj(out.file("param.obj"), d, param);
-  zipit::write_param_svg(out.file("param.svg"), d, param);
+  const zipit::CylinderAtlas atlas = zipit::cylinder_atlas_from_param(mesh, d, param);
+  zipit::write_param_obj(out.file("param.obj"), atlas);
+  zipit::write_param_svg(out.file("param.svg"), atlas);
   report["seconds"] = {{"read", seconds_read},
                        {"decomposition", seconds_decomposition},
                        {"param", seconds_param},
@@ -376,14 +377,15 @@ int run_make(const zipit::cli::MakeArgs& a) {
                                             : zipit::decompose(run.mesh, po.labels);
       if (po.stage_started) po.stage_started("param");
       run.param = zipit::parameterize(run.mesh, run.decomposition, po.param);
+      run.atlas = zipit::cylinder_atlas_from_param(run.mesh, run.decomposition, run.param);
       if (po.stage_started) po.stage_started("spiral");
       zipit::SpiralOptions so = po.spiral;
       so.width = po.width_mm > 0 ? po.width_mm : 1;
-      so.validate(run.decomposition);
-      so.order = so.order.empty() ? zipit::default_order(run.decomposition) : so.order;
+      so.validate(run.atlas);
+      so.order = so.order.empty() ? zipit::default_order(run.atlas) : so.order;
       run.width_mm = po.width_mm > 0 ? po.width_mm : zipit::default_width(run.mesh, run.decomposition, run.param, so.order);
       so.width = run.width_mm;
-      run.spiral = zipit::make_spiral(run.mesh, run.decomposition, run.param, so);
+      run.spiral = zipit::make_spiral(run.atlas, so);
     } else {
       run = zipit::run_pipeline(mesh, o);
     }
@@ -402,10 +404,10 @@ int run_make(const zipit::cli::MakeArgs& a) {
   report["spiral"]["width_mm"] = run.width_mm;
 
   zipit::ParamSvgOptions svg;
-  svg.curves = zipit::spiral_polylines(run.spiral, run.decomposition.cylinders.size());
+  svg.curves = zipit::spiral_polylines(run.atlas, run.spiral);
   svg.title = "spiral: " + std::to_string(run.decomposition.cylinders.size()) + " cylinders, width " +
               std::to_string(int(std::lround(run.width_mm))) + " mm";
-  zipit::write_param_svg(out.file("spiral.svg"), run.decomposition, run.param, svg);
+  zipit::write_param_svg(out.file("spiral.svg"), run.atlas, svg);
   zipit::write_spiral_obj(out.file("spiral.obj"), run.spiral);
   std::vector<std::string> written{"spiral.svg", "spiral.obj"};
   if (a.stop_after.empty()) {

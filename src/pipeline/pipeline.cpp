@@ -7,6 +7,7 @@
 #include <CGAL/Polygon_mesh_processing/measure.h>
 
 #include "zipit/decompose/auto_decompose.hpp"
+#include "zipit/param/cylinder_atlas_from_param.hpp"
 #include "zipit/mesh/error.hpp"
 
 namespace zipit {
@@ -71,26 +72,27 @@ PipelineResult run_pipeline(const Mesh& input, const PipelineOptions& o) {
     // Order, windings and passing points can be checked before the long parameterization.
     SpiralOptions early = o.spiral;
     early.width = o.width_mm > 0 ? o.width_mm : 1;
-    early.validate(r.decomposition);
+    early.validate(r.decomposition.adjacency);
   }
 
   t = start("param");
   r.param = parameterize(r.mesh, r.decomposition, o.param);
+  r.atlas = cylinder_atlas_from_param(r.mesh, r.decomposition, r.param);
   r.seconds["param"] = lap(t);
 
   t = start("spiral");
   SpiralOptions so = o.spiral;
   so.width = o.width_mm > 0 ? o.width_mm : 1; // checked for real once the default is known
-  so.validate(r.decomposition); // before picking a width: a bad --order is named as such
-  const std::vector<int> order = so.order.empty() ? default_order(r.decomposition) : so.order;
+  so.validate(r.atlas); // before picking a width: a bad order is named as such
+  const std::vector<int> order = so.order.empty() ? default_order(r.atlas) : so.order;
   so.order = order;
   r.width_mm = o.width_mm > 0 ? o.width_mm : default_width(r.mesh, r.decomposition, r.param, order);
   so.width = r.width_mm;
-  r.spiral = make_spiral(r.mesh, r.decomposition, r.param, so);
+  r.spiral = make_spiral(r.atlas, so);
   r.seconds["spiral"] = lap(t);
 
   t = start("ribbon");
-  r.ribbon = make_ribbon(r.mesh, r.decomposition, r.param, r.spiral);
+  r.ribbon = make_ribbon(r.mesh, r.atlas, r.spiral);
   r.ribbon_metrics = measure_ribbon(r.ribbon, r.mesh, 20000, r.decomposition.face_cylinder);
   r.seconds["ribbon"] = lap(t);
 

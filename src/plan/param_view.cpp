@@ -65,7 +65,6 @@ constexpr double font_px = 13, title_px = 16, pad_px = 12, caption_px = 22, row_
 constexpr Rgb open_color{20, 70, 230};
 constexpr Rgb junction_color{225, 20, 20};
 constexpr Rgb seam_color{90, 90, 90};
-constexpr Rgb flipped_color{255, 120, 120};
 
 // Colour of interface i: distinct from the fixed colours above (no blue, red or grey).
 Rgb interface_color(std::size_t i) {
@@ -77,50 +76,11 @@ Rgb interface_color(std::size_t i) {
 }
 
 
-void check_param(const Decomposition& d, const Parameterization& param) {
-  if (param.cylinders.size() != d.cylinders.size()) {
-    throw Error("the parameterization has " + std::to_string(param.cylinders.size()) +
-                " cylinders but the decomposition " + std::to_string(d.cylinders.size()) +
-                "; pass the decomposition it was computed from");
-  }
-  for (std::size_t c = 0; c < d.cylinders.size(); ++c) {
-    const Mesh& cut = d.cylinders[c].cut.mesh;
-    if (cut.has_garbage()) {
-      throw Error("cylinder " + std::to_string(c) + ": the cut mesh has removed elements");
-    }
-    const std::vector<Vector2d>& uv = param.cylinders[c].uv;
-    if (uv.size() != cut.number_of_vertices()) {
-      throw Error("cylinder " + std::to_string(c) + ": " + std::to_string(uv.size()) +
-                  " uv coordinates for a cut mesh of " + std::to_string(cut.number_of_vertices()) +
-                  " vertices; give one per cut-mesh vertex (was the decomposition built with cut meshes?)");
-    }
-    for (std::size_t v = 0; v < uv.size(); ++v) {
-      if (!uv[v].allFinite()) {
-        throw Error("cylinder " + std::to_string(c) + ", cut vertex " + std::to_string(v) +
-                    ": uv is not finite");
-      }
-    }
-  }
-}
-
-// Twice the signed area of a uv triangle: > 0 when it keeps the mesh's orientation.
-double signed_area2(const Vector2d& a, const Vector2d& b, const Vector2d& c) {
-  const Vector2d e1 = b - a, e2 = c - a;
-  return e1.x() * e2.y() - e1.y() * e2.x();
-}
-
-// One cylinder's place in the figure: uv (u, v) goes to (x0 + s (u - lo.x), y0 + s (hi.y - v)).
+// One chart's place in the figure: uv (u, v) goes to (x0 + s (u - lo.x), y0 + s (hi.y - v)).
 struct Placement {
   Vector2d lo, hi;
   double x0 = 0, y0 = 0;
   double caption_y = 0; ///< baseline of the caption under it
-};
-
-struct Figure {
-  double scale = 1;
-  std::vector<Placement> place;
-  std::vector<std::string> captions;
-  double width = 0, height = 0, legend_y = 0;
 };
 
 struct LegendEntry {
@@ -129,85 +89,70 @@ struct LegendEntry {
   bool dot = false;
 };
 
-} // namespace
+struct Figure {
+  double scale = 1;
+  std::string title;
+  std::vector<Placement> place;
+  std::vector<std::string> captions;
+  std::vector<LegendEntry> legend;
+  std::vector<Vector2d> legend_at;
+  double width = 0, height = 0, legend_y = 0;
+};
 
-void ParamSvgOptions::validate() const {
-  auto finite_nonneg = [](double v) { return std::isfinite(v) && v >= 0; };
-  if (!finite_nonneg(scale_px)) throw Error("ParamSvgOptions: scale_px must be >= 0 (0 picks one)");
-  if (scale_px == 0 && !(std::isfinite(domain_height_px) && domain_height_px >= 16)) {
-    throw Error("ParamSvgOptions: domain_height_px must be at least 16");
-  }
-  if (!(std::isfinite(max_width_px) && max_width_px >= 64)) {
-    throw Error("ParamSvgOptions: max_width_px must be at least 64");
-  }
-  for (double v : {gap_px, triangle_px, boundary_px, junction_px}) {
-    if (!finite_nonneg(v)) {
-      throw Error("ParamSvgOptions: gap_px, triangle_px, boundary_px and junction_px must be >= 0");
-    }
-  }
-}
+// Room around the domains: junction dots may stick out of one.
+double figure_margin(const ParamSvgOptions& o) { return pad_px + o.junction_px; }
 
-void write_param_svg(std::ostream& out, const Decomposition& d, const Parameterization& param,
-                     const ParamSvgOptions& options) {
-  options.validate();
-  check_param(d, param);
-  const std::size_t k = d.cylinders.size();
-
-  // Which interface each edge of the input surface lies on.
-  std::map<std::pair<std::size_t, std::size_t>, std::size_t> interface_of; // (min, max) surface vertex
-  auto edge_key = [](Vertex a, Vertex b) {
-    return std::make_pair(std::min(a.idx(), b.idx()), std::max(a.idx(), b.idx()));
-  };
-  for (std::size_t i = 0; i < d.interfaces.size(); ++i) {
-    const Interface& in = d.interfaces[i];
-    const std::size_t n = in.vertices.size();
-    const std::size_t edges = in.closed ? n : (n == 0 ? 0 : n - 1);
-    for (std::size_t e = 0; e < edges; ++e) interface_of[edge_key(in.vertices[e], in.vertices[(e + 1) % n])] = i;
-  }
-  const std::set<Vertex> junctions(d.junctions.begin(), d.junctions.end());
-
-  // ---- layout: one common scale, domains left to right, captions under them ----
-  Figure fig;
-  fig.place.resize(k);
-  double max_h = 0;
-  std::size_t faces = 0;
-  for (std::size_t c = 0; c < k; ++c) {
+// Each chart's uv bounding box and caption.
+void measure_domains(const CylinderAtlas& atlas, Figure& fig) {
+  fig.place.resize(atlas.size());
+  for (std::size_t c = 0; c < atlas.size(); ++c) {
+    const AtlasChart& chart = atlas.chart(int(c));
     Placement& p = fig.place[c];
     p.lo = Vector2d::Constant(HUGE_VAL);
     p.hi = Vector2d::Constant(-HUGE_VAL);
-    for (const Vector2d& uv : param.cylinders[c].uv) {
+    for (const Vector2d& uv : chart.uv) {
       p.lo = p.lo.cwiseMin(uv);
       p.hi = p.hi.cwiseMax(uv);
     }
-    if (param.cylinders[c].uv.empty()) p.lo = p.hi = Vector2d::Zero();
-    max_h = std::max(max_h, p.hi.y() - p.lo.y());
-    faces += d.cylinders[c].cut.mesh.number_of_faces();
-    fig.captions.push_back("cylinder " + std::to_string(c) + ": l = " + short_num(param.cylinders[c].width) +
-                           ", h = " + short_num(param.cylinders[c].height));
+    if (chart.uv.empty()) p.lo = p.hi = Vector2d::Zero();
+    fig.captions.push_back("cylinder " + std::to_string(c) + ": l = " + short_num(chart.period) +
+                           ", h = " + short_num(chart.height));
   }
-  const double margin = pad_px + options.junction_px; // junction dots may stick out of a domain
-  double max_w = 0;
-  for (const Placement& p : fig.place) max_w = std::max(max_w, p.hi.x() - p.lo.x());
-  if (options.scale_px > 0) {
-    fig.scale = options.scale_px;
-  } else {
-    double s = max_h > 0 ? options.domain_height_px / max_h : HUGE_VAL;
-    if (max_w > 0) s = std::min(s, (options.max_width_px - 2 * margin) / max_w); // the widest fits a row
-    // One row, as in the paper's figure, when shrinking by at most half gets all domains into it.
-    double sum_w = 0;
-    for (const Placement& p : fig.place) sum_w += p.hi.x() - p.lo.x();
-    const double one_row = (options.max_width_px - 2 * margin - options.gap_px * double(k - 1)) / sum_w;
-    if (sum_w > 0 && one_row < s && one_row >= 0.5 * s) s = one_row;
-    fig.scale = std::isfinite(s) && s > 0 ? s : 1.0;
-  }
-  const std::string title =
-      !options.title.empty()
-          ? options.title
-          : "parameterization: " + std::to_string(k) + (k == 1 ? " cylinder, " : " cylinders, ") +
-                std::to_string(faces) + " faces" + (param.solver.empty() ? "" : ", solver " + param.solver);
+}
 
-  // Left to right in cylinder order, starting a new row where the next domain would pass
-  // max_width_px; within a row domains stand on one line, captions on one line under it.
+// One common scale: the tallest domain domain_height_px tall, unless the widest would not fit a
+// row, or shrinking by at most half gets all domains into one row (as in the paper's figure).
+double figure_scale(const Figure& fig, const ParamSvgOptions& options) {
+  if (options.scale_px > 0) return options.scale_px;
+  const double margin = figure_margin(options);
+  double max_h = 0, max_w = 0, sum_w = 0;
+  for (const Placement& p : fig.place) {
+    max_h = std::max(max_h, p.hi.y() - p.lo.y());
+    max_w = std::max(max_w, p.hi.x() - p.lo.x());
+  }
+  double s = max_h > 0 ? options.domain_height_px / max_h : HUGE_VAL;
+  if (max_w > 0) s = std::min(s, (options.max_width_px - 2 * margin) / max_w);
+  for (const Placement& p : fig.place) sum_w += p.hi.x() - p.lo.x();
+  const double one_row = (options.max_width_px - 2 * margin - options.gap_px * double(fig.place.size() - 1)) / sum_w;
+  if (sum_w > 0 && one_row < s && one_row >= 0.5 * s) s = one_row;
+  return std::isfinite(s) && s > 0 ? s : 1.0;
+}
+
+std::string figure_title(const CylinderAtlas& atlas, const ParamSvgOptions& options) {
+  if (!options.title.empty()) return options.title;
+  const std::size_t k = atlas.size();
+  std::size_t faces = 0;
+  for (const AtlasChart& chart : atlas.charts()) faces += chart.mesh.number_of_faces();
+  return "parameterization: " + std::to_string(k) + (k == 1 ? " cylinder, " : " cylinders, ") +
+         std::to_string(faces) + " faces" + (atlas.source().empty() ? "" : ", " + atlas.source());
+}
+
+// Left to right in chart order, starting a new row where the next domain would pass
+// max_width_px; within a row domains stand on one line, captions on one line under it.
+// Returns the baseline of the last row's captions.
+double place_rows(Figure& fig, const ParamSvgOptions& options) {
+  const std::size_t k = fig.place.size();
+  const double margin = figure_margin(options);
   std::vector<double> column(k);
   for (std::size_t c = 0; c < k; ++c) {
     column[c] = std::max(fig.scale * (fig.place[c].hi.x() - fig.place[c].lo.x()),
@@ -238,101 +183,121 @@ void write_param_svg(std::ostream& out, const Decomposition& d, const Parameteri
     row_top = last_caption + caption_px + options.junction_px;
     first = end;
   }
-  fig.width = std::max(widest_row, 2 * pad_px + text_width(title, title_px));
+  fig.width = std::max(widest_row, 2 * pad_px + text_width(fig.title, title_px));
+  return last_caption;
+}
+
+// Legend entries flow left to right under the domains, wrapping at the figure's width.
+void place_legend(const CylinderAtlas& atlas, double last_caption, Figure& fig) {
   fig.legend_y = last_caption + caption_px - 8;
-
-  std::vector<LegendEntry> legend{{open_color, "open boundary", false},
-                                  {seam_color, "seam (both copies)", false}};
-  for (std::size_t i = 0; i < d.interfaces.size(); ++i) {
-    legend.push_back({interface_color(i),
-                      "interface " + std::to_string(i) + ": cylinders " + std::to_string(d.interfaces[i].cylinder_a) +
-                          "-" + std::to_string(d.interfaces[i].cylinder_b),
-                      false});
+  fig.legend = {{open_color, "open boundary", false}, {seam_color, "seam (both copies)", false}};
+  for (std::size_t i = 0; i < atlas.interfaces().size(); ++i) {
+    const AtlasInterface& arc = atlas.interfaces()[i];
+    fig.legend.push_back({interface_color(i),
+                          "interface " + std::to_string(i) + ": cylinders " + std::to_string(arc.chart_a) + "-" +
+                              std::to_string(arc.chart_b),
+                          false});
   }
-  if (!d.junctions.empty()) legend.push_back({junction_color, "junction (every copy)", true});
-  // Legend entries flow left to right, wrapping at the figure's width.
-  std::vector<Vector2d> legend_at;
-  {
-    double lx = pad_px, ly = fig.legend_y;
-    for (const LegendEntry& e : legend) {
-      const double w = 30 + text_width(e.text, font_px) + pad_px;
-      if (lx > pad_px && lx + w > fig.width - pad_px) {
-        lx = pad_px;
-        ly += row_px;
-      }
-      legend_at.emplace_back(lx, ly);
-      lx += w;
+  if (!atlas.junctions().empty()) fig.legend.push_back({junction_color, "junction (every copy)", true});
+  double lx = pad_px, ly = fig.legend_y;
+  for (const LegendEntry& e : fig.legend) {
+    const double w = 30 + text_width(e.text, font_px) + pad_px;
+    if (lx > pad_px && lx + w > fig.width - pad_px) {
+      lx = pad_px;
+      ly += row_px;
     }
-    fig.height = ly + row_px + pad_px;
+    fig.legend_at.emplace_back(lx, ly);
+    lx += w;
   }
+  fig.height = ly + row_px + pad_px;
+}
 
-  // ---- drawing ----
+Figure lay_out(const CylinderAtlas& atlas, const ParamSvgOptions& options) {
+  Figure fig;
+  measure_domains(atlas, fig);
+  fig.scale = figure_scale(fig, options);
+  fig.title = figure_title(atlas, options);
+  place_legend(atlas, place_rows(fig, options), fig);
+  return fig;
+}
+
+// Per chart: far-loop edges on an interface, by the vertex they leave along the loop -> the
+// interface. Edges on no interface (a lone tube's second open end) are not in it.
+std::vector<std::map<Vertex, std::size_t>> interface_edges(const CylinderAtlas& atlas) {
+  std::vector<std::map<Vertex, std::size_t>> edges(atlas.size());
+  for (std::size_t i = 0; i < atlas.interfaces().size(); ++i) {
+    const AtlasInterface& arc = atlas.interfaces()[i];
+    for (const InterfaceEdge& e : arc.edges) {
+      edges[std::size_t(arc.chart_a)][e.a[0]] = i;
+      edges[std::size_t(arc.chart_b)][e.b[1]] = i; // chart_b's far loop walks it b[1] -> b[0]
+    }
+  }
+  return edges;
+}
+
+std::vector<std::set<Vertex>> junction_vertices(const CylinderAtlas& atlas) {
+  std::vector<std::set<Vertex>> copies(atlas.size());
+  for (const AtlasJunction& j : atlas.junctions()) {
+    for (const auto& [chart, v] : j.copies) copies[std::size_t(chart)].insert(v);
+  }
+  return copies;
+}
+
+void write_header(std::ostream& out, const Figure& fig) {
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << num(fig.width) << "\" height=\""
       << num(fig.height) << "\" viewBox=\"0 0 " << num(fig.width) << " " << num(fig.height)
       << "\" font-family=\"sans-serif\">\n"
       << "<rect width=\"" << num(fig.width) << "\" height=\"" << num(fig.height) << "\" fill=\"#ffffff\"/>\n"
       << "<text x=\"" << num(pad_px) << "\" y=\"" << num(pad_px + title_px) << "\" font-size=\""
-      << num(title_px) << "\" font-weight=\"bold\">" << xml_escape(title) << "</text>\n";
+      << num(title_px) << "\" font-weight=\"bold\">" << xml_escape(fig.title) << "</text>\n";
+}
 
-  for (std::size_t c = 0; c < k; ++c) {
-    const CutCylinder& cut = d.cylinders[c].cut;
-    const Mesh& mesh = cut.mesh;
-    const std::vector<Vector2d>& uv = param.cylinders[c].uv;
-    const Placement& p = fig.place[c];
-    auto sx = [&](Vertex v) { return num(p.x0 + fig.scale * (uv[v.idx()].x() - p.lo.x())); };
-    auto sy = [&](Vertex v) { return num(p.y0 + fig.scale * (p.hi.y() - uv[v.idx()].y())); };
-    auto polyline = [&](const std::vector<Vertex>& path, const Rgb& color, const char* extra) {
-      if (path.size() < 2) return;
-      out << "<polyline points=\"";
-      for (std::size_t i = 0; i < path.size(); ++i) out << (i ? " " : "") << sx(path[i]) << "," << sy(path[i]);
-      out << "\" fill=\"none\" stroke=\"" << hex(color) << "\"" << extra << "/>\n";
-    };
+// Draws one chart in its placement.
+class ChartDrawing {
+public:
+  ChartDrawing(std::ostream& out, const AtlasChart& chart, const Placement& p, double scale)
+      : out_(out), chart_(chart), p_(p), scale_(scale) {}
 
-    out << "<g id=\"cylinder_" << c << "\">\n";
-    // Triangles, in face order.
-    const Rgb fill = towards_white(region_color(int(c)), 0.85);
-    out << "<g stroke-width=\"" << num(options.triangle_px) << "\" stroke-linejoin=\"round\">\n";
-    std::array<Vertex, 3> tri;
+  std::string sx(double u) const { return num(p_.x0 + scale_ * (u - p_.lo.x())); }
+  std::string sy(double v) const { return num(p_.y0 + scale_ * (p_.hi.y() - v)); }
+  std::string sx(Vertex v) const { return sx(chart_.uv[v.idx()].x()); }
+  std::string sy(Vertex v) const { return sy(chart_.uv[v.idx()].y()); }
+
+  // Triangles, in face order.
+  void triangles(const Rgb& fill, const ParamSvgOptions& options) {
+    const Mesh& mesh = chart_.mesh;
+    out_ << "<g stroke-width=\"" << num(options.triangle_px) << "\" stroke-linejoin=\"round\">\n";
     for (Face f : mesh.faces()) {
-      std::size_t n = 0;
-      for (Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) {
-        if (n < 3) tri[n] = v;
-        ++n;
-      }
-      const bool flipped = n == 3 && signed_area2(uv[tri[0].idx()], uv[tri[1].idx()], uv[tri[2].idx()]) <= 0;
-      const Rgb face_fill = flipped ? flipped_color : fill;
-      out << "<polygon points=\"";
+      out_ << "<polygon points=\"";
       std::size_t i = 0;
-      for (Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) {
-        out << (i++ ? " " : "") << sx(v) << "," << sy(v);
-      }
-      out << "\" fill=\"" << hex(face_fill) << "\"";
-      if (options.triangle_px > 0) out << " stroke=\"" << hex(scaled(face_fill, 0.72)) << "\"";
-      out << "/>\n";
+      for (Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) out_ << (i++ ? " " : "") << sx(v) << "," << sy(v);
+      out_ << "\" fill=\"" << hex(fill) << "\"";
+      if (options.triangle_px > 0) out_ << " stroke=\"" << hex(scaled(fill, 0.72)) << "\"";
+      out_ << "/>\n";
     }
-    out << "</g>\n";
+    out_ << "</g>\n";
+  }
 
-    out << "<g stroke-width=\"" << num(options.boundary_px)
-        << "\" stroke-linejoin=\"round\" stroke-linecap=\"round\">\n";
-    // Seams: both copies, dashed, under the loops so the loops' colours win at the corners.
+  // Seams dashed, under the loops so the loops' colours win at the corners; the far loop in
+  // runs of one interface's colour (edges on no interface blue), then the open loop blue.
+  void boundaries(const std::map<Vertex, std::size_t>& interface_of, const ParamSvgOptions& options) {
+    out_ << "<g stroke-width=\"" << num(options.boundary_px)
+         << "\" stroke-linejoin=\"round\" stroke-linecap=\"round\">\n";
     const std::string dash = " stroke-dasharray=\"" + num(3 * options.boundary_px) + "," +
                              num(2 * options.boundary_px) + "\"";
-    polyline(cut.seam_a, seam_color, dash.c_str());
-    polyline(cut.seam_b, seam_color, dash.c_str());
-    // The far loop: runs of edges on one interface in its colour, edges on no interface (a lone
-    // tube's second open end) blue; then the open loop blue.
-    for (const std::vector<Vertex>* loop : {&cut.far_loop, &cut.open_loop}) {
+    polyline(chart_.seam_a, seam_color, dash.c_str());
+    polyline(chart_.seam_b, seam_color, dash.c_str());
+    for (const std::vector<Vertex>* loop : {&chart_.far_loop, &chart_.open_loop}) {
       const std::vector<Vertex>& L = *loop;
-      std::size_t start = 0;
       auto color_of = [&](std::size_t e) -> long { // interface index, or -1 for an open edge
-        if (loop == &cut.open_loop) return -1;
-        const auto it = interface_of.find(edge_key(cut.surface_vertex[L[e].idx()], cut.surface_vertex[L[e + 1].idx()]));
+        if (loop == &chart_.open_loop) return -1;
+        const auto it = interface_of.find(L[e]);
         return it == interface_of.end() ? -1 : long(it->second);
       };
+      std::size_t start = 0;
       for (std::size_t e = 0; e + 1 < L.size(); ++e) {
-        const bool last = e + 2 == L.size();
-        if (last || color_of(e + 1) != color_of(e)) {
+        if (e + 2 == L.size() || color_of(e + 1) != color_of(e)) {
           const long id = color_of(e);
           polyline(std::vector<Vertex>(L.begin() + long(start), L.begin() + long(e) + 2),
                    id < 0 ? open_color : interface_color(std::size_t(id)), "");
@@ -340,37 +305,50 @@ void write_param_svg(std::ostream& out, const Decomposition& d, const Parameteri
         }
       }
     }
-    out << "</g>\n";
-    // Curves on top (the spiral's lines).
-    if (c < options.curves.size()) {
-      for (const auto& line : options.curves[c]) {
-        if (line.size() < 2) continue;
-        out << "<polyline points=\"";
-        for (std::size_t i = 0; i < line.size(); ++i) {
-          out << (i ? " " : "") << num(p.x0 + fig.scale * (line[i].x() - p.lo.x())) << ","
-              << num(p.y0 + fig.scale * (p.hi.y() - line[i].y()));
-        }
-        out << "\" fill=\"none\" stroke=\"#111111\" stroke-width=\"" << num(options.curve_px) << "\"/>\n";
-      }
-    }
-    // Junction vertices (every copy).
-    if (options.junction_px > 0) {
-      for (Vertex v : mesh.vertices()) {
-        if (!junctions.count(cut.surface_vertex[v.idx()])) continue;
-        out << "<circle cx=\"" << sx(v) << "\" cy=\"" << sy(v) << "\" r=\"" << num(options.junction_px)
-            << "\" fill=\"" << hex(junction_color) << "\" stroke=\"#ffffff\" stroke-width=\"0.8\"/>\n";
-      }
-    }
-    const double centre = p.x0 + fig.scale * (p.hi.x() - p.lo.x()) / 2;
-    out << "<text x=\"" << num(centre) << "\" y=\"" << num(p.caption_y)
-        << "\" text-anchor=\"middle\" font-size=\"" << num(font_px) << "\">" << xml_escape(fig.captions[c])
-        << "</text>\n";
-    out << "</g>\n";
+    out_ << "</g>\n";
   }
 
-  for (std::size_t i = 0; i < legend.size(); ++i) {
-    const LegendEntry& e = legend[i];
-    const double lx = legend_at[i].x(), ly = legend_at[i].y();
+  void curves(const std::vector<std::vector<Vector2d>>& lines, double width_px) {
+    for (const auto& line : lines) {
+      if (line.size() < 2) continue;
+      out_ << "<polyline points=\"";
+      for (std::size_t i = 0; i < line.size(); ++i) out_ << (i ? " " : "") << sx(line[i].x()) << "," << sy(line[i].y());
+      out_ << "\" fill=\"none\" stroke=\"#111111\" stroke-width=\"" << num(width_px) << "\"/>\n";
+    }
+  }
+
+  void junctions(const std::set<Vertex>& copies, double radius_px) {
+    for (Vertex v : chart_.mesh.vertices()) {
+      if (!copies.count(v)) continue;
+      out_ << "<circle cx=\"" << sx(v) << "\" cy=\"" << sy(v) << "\" r=\"" << num(radius_px) << "\" fill=\""
+           << hex(junction_color) << "\" stroke=\"#ffffff\" stroke-width=\"0.8\"/>\n";
+    }
+  }
+
+  void caption(const std::string& text) {
+    const double centre = p_.x0 + scale_ * (p_.hi.x() - p_.lo.x()) / 2;
+    out_ << "<text x=\"" << num(centre) << "\" y=\"" << num(p_.caption_y) << "\" text-anchor=\"middle\" font-size=\""
+         << num(font_px) << "\">" << xml_escape(text) << "</text>\n";
+  }
+
+private:
+  void polyline(const std::vector<Vertex>& path, const Rgb& color, const char* extra) {
+    if (path.size() < 2) return;
+    out_ << "<polyline points=\"";
+    for (std::size_t i = 0; i < path.size(); ++i) out_ << (i ? " " : "") << sx(path[i]) << "," << sy(path[i]);
+    out_ << "\" fill=\"none\" stroke=\"" << hex(color) << "\"" << extra << "/>\n";
+  }
+
+  std::ostream& out_;
+  const AtlasChart& chart_;
+  const Placement& p_;
+  double scale_;
+};
+
+void write_legend(std::ostream& out, const Figure& fig) {
+  for (std::size_t i = 0; i < fig.legend.size(); ++i) {
+    const LegendEntry& e = fig.legend[i];
+    const double lx = fig.legend_at[i].x(), ly = fig.legend_at[i].y();
     if (e.dot) {
       out << "<circle cx=\"" << num(lx + 12) << "\" cy=\"" << num(ly + 10) << "\" r=\"4\" fill=\""
           << hex(e.color) << "\"/>\n";
@@ -381,27 +359,62 @@ void write_param_svg(std::ostream& out, const Decomposition& d, const Parameteri
     out << "<text x=\"" << num(lx + 30) << "\" y=\"" << num(ly + 14) << "\" font-size=\"" << num(font_px)
         << "\">" << xml_escape(e.text) << "</text>\n";
   }
+}
+
+} // namespace
+
+void ParamSvgOptions::validate() const {
+  auto finite_nonneg = [](double v) { return std::isfinite(v) && v >= 0; };
+  if (!finite_nonneg(scale_px)) throw Error("ParamSvgOptions: scale_px must be >= 0 (0 picks one)");
+  if (scale_px == 0 && !(std::isfinite(domain_height_px) && domain_height_px >= 16)) {
+    throw Error("ParamSvgOptions: domain_height_px must be at least 16");
+  }
+  if (!(std::isfinite(max_width_px) && max_width_px >= 64)) {
+    throw Error("ParamSvgOptions: max_width_px must be at least 64");
+  }
+  for (double v : {gap_px, triangle_px, boundary_px, junction_px}) {
+    if (!finite_nonneg(v)) {
+      throw Error("ParamSvgOptions: gap_px, triangle_px, boundary_px and junction_px must be >= 0");
+    }
+  }
+}
+
+void write_param_svg(std::ostream& out, const CylinderAtlas& atlas, const ParamSvgOptions& options) {
+  options.validate();
+  const Figure fig = lay_out(atlas, options);
+  const std::vector<std::map<Vertex, std::size_t>> interface_of = interface_edges(atlas);
+  const std::vector<std::set<Vertex>> junctions = junction_vertices(atlas);
+  write_header(out, fig);
+  for (std::size_t c = 0; c < atlas.size(); ++c) {
+    ChartDrawing draw(out, atlas.chart(int(c)), fig.place[c], fig.scale);
+    out << "<g id=\"cylinder_" << c << "\">\n";
+    draw.triangles(towards_white(region_color(int(c)), 0.85), options);
+    draw.boundaries(interface_of[c], options);
+    if (c < options.curves.size()) draw.curves(options.curves[c], options.curve_px); // the spiral's lines
+    if (options.junction_px > 0) draw.junctions(junctions[c], options.junction_px);
+    draw.caption(fig.captions[c]);
+    out << "</g>\n";
+  }
+  write_legend(out, fig);
   out << "</svg>\n";
 }
 
-void write_param_svg(const fs::path& path, const Decomposition& d, const Parameterization& param,
-                     const ParamSvgOptions& options) {
+void write_param_svg(const fs::path& path, const CylinderAtlas& atlas, const ParamSvgOptions& options) {
   std::ostringstream out;
-  write_param_svg(out, d, param, options);
+  write_param_svg(out, atlas, options);
   write_file_atomically(path, out.str(), "SVG file");
 }
 
-void write_param_obj(const fs::path& path, const Decomposition& d, const Parameterization& param) {
-  check_param(d, param);
+void write_param_obj(const fs::path& path, const CylinderAtlas& atlas) {
   std::ostringstream out;
   std::size_t faces = 0;
-  for (const Cylinder& c : d.cylinders) faces += c.cut.mesh.number_of_faces();
-  out << "# zipit parameterization: " << d.cylinders.size() << " cut cylinders, " << faces << " faces\n"
+  for (const AtlasChart& c : atlas.charts()) faces += c.mesh.number_of_faces();
+  out << "# zipit parameterization: " << atlas.size() << " cut cylinders, " << faces << " faces\n"
       << "# v = 3D position of a cut-mesh vertex, vt = its uv (flattened domain, mesh units)\n";
   std::size_t base = 1; // OBJ indices are 1-based and count over the whole file
-  for (std::size_t c = 0; c < d.cylinders.size(); ++c) {
-    const Mesh& mesh = d.cylinders[c].cut.mesh;
-    const std::vector<Vector2d>& uv = param.cylinders[c].uv;
+  for (std::size_t c = 0; c < atlas.size(); ++c) {
+    const Mesh& mesh = atlas.chart(int(c)).mesh;
+    const std::vector<Vector2d>& uv = atlas.chart(int(c)).uv;
     out << "o cylinder_" << c << "\n";
     for (Vertex v : mesh.vertices()) {
       const Point_3& p = mesh.point(v);
@@ -427,7 +440,8 @@ void write_param_obj(const fs::path& path, const Decomposition& d, const Paramet
 
 namespace zipit {
 
-std::vector<std::vector<std::vector<Eigen::Vector2d>>> spiral_polylines(const Spiral& s, std::size_t cylinders) {
+std::vector<std::vector<std::vector<Eigen::Vector2d>>> spiral_polylines(const CylinderAtlas& atlas, const Spiral& s) {
+  const std::size_t cylinders = atlas.size();
   std::vector<std::vector<std::vector<Eigen::Vector2d>>> out(cylinders);
   for (std::size_t li = 0; li < s.lines.size(); ++li) {
     const SpiralLine& ln = s.lines[li];

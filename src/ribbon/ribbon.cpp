@@ -15,11 +15,8 @@
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
-#include "zipit/decompose/decomposition.hpp"
-#include "zipit/decompose/detail/far_loop.hpp"
 #include "zipit/mesh/detail/stats.hpp"
 #include "zipit/mesh/error.hpp"
-#include "zipit/param/parameterization.hpp"
 #include "zipit/spiral/spiral.hpp"
 
 namespace zipit {

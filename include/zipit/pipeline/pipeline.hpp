@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "zipit/atlas/cylinder_atlas.hpp"
 #include "zipit/decompose/decomposition.hpp"
 #include "zipit/plan/fabrication.hpp"
 #include "zipit/param/parameterization.hpp"
@@ -36,6 +37,7 @@ struct PipelineResult {
   double scale = 1;        ///< mm per input unit
   Decomposition decomposition;
   Parameterization param;
+  CylinderAtlas atlas;     ///< the parameterization as the later stages read it
   double width_mm = 0;     ///< the width used
   Spiral spiral;
   Ribbon ribbon;

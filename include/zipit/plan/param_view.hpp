@@ -1,15 +1,13 @@
 #pragma once
-// Pictures and files of a parameterization a person can open: the cylinders' flattened domains
-// as SVG (the paper's figure of the T's parameterization) and the cut cylinders as an OBJ with
-// the uv as texture coordinates.
+// Pictures and files of a CylinderAtlas a person can open: the charts' flattened domains as SVG
+// (the paper's figure of the T's parameterization) and the charts as an OBJ with the uv as
+// texture coordinates.
 #include <filesystem>
 #include <iosfwd>
 #include <string>
-
 #include <vector>
 
-#include "zipit/decompose/decomposition.hpp"
-#include "zipit/param/parameterization.hpp"
+#include "zipit/atlas/cylinder_atlas.hpp"
 #include "zipit/spiral/spiral.hpp"
 
 namespace zipit {
@@ -24,7 +22,7 @@ struct ParamSvgOptions {
   double triangle_px = 0.3;      ///< triangle outline width (0: no outlines)
   double boundary_px = 2.5;      ///< width of the open loop, seam and interface lines
   double junction_px = 4;        ///< radius of the junction dots
-  std::string title;             ///< "" gives "parameterization: K cylinders, F faces, solver S"
+  std::string title;             ///< "" gives "parameterization: K cylinders, F faces, <source>"
   /// Per cylinder, polylines in its uv to draw on top (e.g. spiral_polylines()); may be empty.
   std::vector<std::vector<std::vector<Eigen::Vector2d>>> curves;
   double curve_px = 1.5;         ///< width of those polylines
@@ -33,32 +31,31 @@ struct ParamSvgOptions {
   void validate() const;
 };
 
-/// Writes a standalone SVG of every cylinder's cut mesh drawn with its uv (y up), all to one
-/// scale, left to right in cylinder order with a gap (in rows when they are many): one `<polygon>` per triangle (filled with a
-/// pale tint of the cylinder's region_color(), flipped triangles in red), the open loop in blue,
-/// both seam copies in one grey, both copies of each interface in that interface's colour,
-/// junction vertices as red dots, a caption "cylinder i: l = ..., h = ..." under each domain and
-/// a legend. Coordinates have 2 decimals, so the same input always gives the same bytes.
-/// Throws zipit::Error when the parameterization does not match the decomposition (cylinder
-/// count, one uv per cut-mesh vertex, finite uv) or the options are invalid.
-void write_param_svg(std::ostream& out, const Decomposition& decomposition,
-                     const Parameterization& param, const ParamSvgOptions& options = {});
+/// Writes a standalone SVG of every chart's mesh drawn with its uv (y up), all to one scale, left
+/// to right in chart order with a gap (in rows when they are many): one `<polygon>` per triangle
+/// (filled with a pale tint of the chart's region_color(); the atlas has no flipped triangle),
+/// the open loop in blue, both seam copies in one grey, both copies of each interface in that
+/// interface's colour, junction copies as red dots, a caption "cylinder i: l = ..., h = ..."
+/// under each domain and a legend. The default title is "parameterization: K cylinders, F faces"
+/// followed by the atlas's source. Coordinates have 2 decimals, so the same input always gives
+/// the same bytes. Throws zipit::Error when the options are invalid.
+void write_param_svg(std::ostream& out, const CylinderAtlas& atlas, const ParamSvgOptions& options = {});
 /// The same into a file, which appears only once complete. Also throws zipit::Error if the file
 /// cannot be written.
-void write_param_svg(const std::filesystem::path& path, const Decomposition& decomposition,
-                     const Parameterization& param, const ParamSvgOptions& options = {});
+void write_param_svg(const std::filesystem::path& path, const CylinderAtlas& atlas,
+                     const ParamSvgOptions& options = {});
 
-/// Writes an OBJ of the cut cylinders: per cylinder i a group `o cylinder_i` with its cut
-/// mesh's 3D positions as `v`, its uv as `vt` (one per vertex, same order) and its triangles as
-/// `f v/vt v/vt v/vt` (1-based, counted over the whole file). Numbers are written in their
-/// shortest round-trip form, so the bytes are deterministic. The file appears only once
-/// complete. Throws zipit::Error like write_param_svg() and when the file cannot be written.
-void write_param_obj(const std::filesystem::path& path, const Decomposition& decomposition,
-                     const Parameterization& param);
+/// Writes an OBJ of the charts: per chart i a group `o cylinder_i` with its mesh's 3D positions
+/// as `v`, its uv as `vt` (one per vertex, same order) and its triangles as `f v/vt v/vt v/vt`
+/// (1-based, counted over the whole file). Numbers are written in their shortest round-trip form,
+/// so the bytes are deterministic. The file appears only once complete. Throws zipit::Error when
+/// the file cannot be written.
+void write_param_obj(const std::filesystem::path& path, const CylinderAtlas& atlas);
 
-/// The spiral's lines folded into each cylinder's cut domain, split where they wrap around the
-/// seam: per cylinder a list of polylines, ready for ParamSvgOptions::curves.
-std::vector<std::vector<std::vector<Eigen::Vector2d>>> spiral_polylines(const Spiral& spiral, std::size_t cylinders);
+/// The lines of a spiral made on `atlas` folded into each chart's domain, split where they wrap
+/// around the seam: per chart a list of polylines, ready for ParamSvgOptions::curves.
+std::vector<std::vector<std::vector<Eigen::Vector2d>>> spiral_polylines(const CylinderAtlas& atlas,
+                                                                        const Spiral& spiral);
 
 /// The spiral as an OBJ polyline: `v` per sample, one `l` element per run between turns. The
 /// file appears only once complete; throws zipit::Error if it cannot be written.

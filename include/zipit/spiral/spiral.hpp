@@ -9,14 +9,15 @@
 // down to its open loop and a parallel one back up to the exit point. The lines are continued
 // across interfaces by the rotation by pi that relates the two copies of an interface, so the
 // curve is connected. A lone tube with two open loops gets one plain spiral.
+//
+// Input: a CylinderAtlas (atlas/cylinder_atlas.hpp), zipit's own (cylinder_atlas_from_param())
+// or one a caller made from their own seamless parameterization; cylinder i is chart i.
 #include <cstddef>
-#include <functional>
 #include <vector>
 
 #include <Eigen/Core>
 
-#include "zipit/decompose/decomposition.hpp"
-#include "zipit/param/parameterization.hpp"
+#include "zipit/atlas/cylinder_atlas.hpp"
 
 namespace zipit {
 
@@ -57,8 +58,12 @@ struct SpiralOptions {
   /// a cylinder share one x grid, so samples of adjacent windings line up (the rulings).
   double sample_spacing = 0;
 
-  /// Throws zipit::Error naming the bad value.
-  void validate(const Decomposition& decomposition) const;
+  /// Checks the options against a cylinder graph (per cylinder its neighbours, sorted) before
+  /// there is an atlas. Throws zipit::OptionError naming the field ("spiral.width",
+  /// "spiral.windings", "spiral.order", "spiral.passing", "spiral.sample_spacing").
+  void validate(const std::vector<std::vector<int>>& adjacency) const;
+  /// The same against the atlas's charts and their adjacency.
+  void validate(const CylinderAtlas& atlas) const;
 };
 
 /// One curve sample.
@@ -90,7 +95,7 @@ struct Spiral {
   std::vector<int> order;             ///< traversal of the cylinders
   std::vector<double> windings;       ///< per cylinder
   std::vector<double> passing;        ///< per crossing, as in SpiralOptions::passing
-  std::vector<int> crossing_interface;///< per crossing: index into Decomposition::interfaces
+  std::vector<int> crossing_interface;///< per crossing: index into CylinderAtlas::interfaces()
   std::vector<SpiralLine> lines;      ///< in curve order
   /// The samples of all lines in curve order. Where the curve crosses an interface the last
   /// sample of one line is the first of the next. Between the two lines of a Fermat pair the
@@ -107,17 +112,20 @@ struct Spiral {
   bool is_turn(std::size_t i) const;
 };
 
-/// A Hamiltonian path of the cylinder adjacency graph (depth-first search with backtracking,
-/// trying cylinders with few neighbours first). Throws zipit::Error naming the graph if none
-/// exists.
-std::vector<int> default_order(const Decomposition& decomposition);
+/// A Hamiltonian path of the cylinder graph `adjacency` (per cylinder its neighbours; depth-first
+/// search with backtracking, trying cylinders with few neighbours first). Throws zipit::Error
+/// naming the graph if none exists.
+std::vector<int> default_order(const std::vector<std::vector<int>>& adjacency);
+/// The same for the atlas's adjacency.
+std::vector<int> default_order(const CylinderAtlas& atlas);
 
 /// Windings for one cylinder so that adjacent windings are `width` apart on the surface.
-/// Throws zipit::Error when the cylinder is too narrow for that width.
+/// Throws zipit::OptionError("spiral.width", ...) when the cylinder is too narrow for that width.
 double windings_for_width(double period, double height, double width, bool fermat, int cylinder);
 
-/// The whole stage. `mesh` is the input surface, `param` its parameterization.
-Spiral make_spiral(const Mesh& mesh, const Decomposition& decomposition, const Parameterization& param,
-                   const SpiralOptions& options);
+/// The whole stage. Throws zipit::OptionError for options that do not fit the atlas (see
+/// SpiralOptions::validate) and zipit::Error for an empty atlas or a lone chart whose far loop
+/// is not open.
+Spiral make_spiral(const CylinderAtlas& atlas, const SpiralOptions& options);
 
 } // namespace zipit
