@@ -21,6 +21,14 @@ foreach(example spiral_on_tube t_shape_end_to_end own_ribbon readme_sample)
   endif()
 endforeach()
 
+# The stages after the parameterization on a caller's own charts: links zipit::unfold only, so it
+# also proves those modules compose without decompose, param or the pipeline.
+add_executable(example_tube_atlas tube_atlas.cpp)
+target_link_libraries(example_tube_atlas PRIVATE zipit::unfold)
+if(ZIPIT_BUILD_TESTS)
+  add_test(NAME example_tube_atlas COMMAND example_tube_atlas)
+endif()
+
 if(ZIPIT_BUILD_TESTS)
   # The README's library sample is examples/readme_sample.cpp: fail when the two drift apart.
   add_test(NAME readme_sample_in_readme

@@ -15,6 +15,7 @@ add_executable(zipit_tests
   test_auto_decompose.cpp
   test_cli.cpp
   test_parameterization.cpp
+  test_atlas.cpp
   test_param_view.cpp
   test_cli_param.cpp
   test_cut_plan.cpp
