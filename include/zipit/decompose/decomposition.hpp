@@ -37,8 +37,9 @@ struct CutCylinder {
   /// The seam's two copies, from the open loop to the far loop: `seam_a[i]` and `seam_b[i]` are
   /// the two cut vertices of seam vertex i. Side A lies to the left of the seam walked that way.
   std::vector<Vertex> seam_a, seam_b;
-  /// The open loop and the far loop in the cut mesh, each from its seam-A copy to its seam-B
-  /// copy (both included), walked with the cylinder on the left, like CylinderLoop.
+  /// The open loop in the cut mesh from its seam-B copy to its seam-A copy, the far loop from
+  /// its seam-A copy to its seam-B copy (both included), each walked with the cylinder on the
+  /// left, like CylinderLoop.
   std::vector<Vertex> open_loop, far_loop;
 };
 
