@@ -39,19 +39,25 @@ zipit_module(mesh DEPENDS Eigen3::Eigen CGAL::CGAL SOURCES
   src/mesh/mesh_io.cpp src/mesh/eigen_adapters.cpp src/mesh/topology.cpp src/mesh/shapes.cpp)
 zipit_module(decompose DEPENDS zipit::mesh SOURCES
   src/decompose/labels.cpp src/decompose/segmentation_view.cpp src/decompose/decomposition.cpp
-  src/decompose/auto_decompose.cpp)
-zipit_module(param DEPENDS zipit::decompose SOURCES
+  src/decompose/auto_decompose.cpp src/decompose/interface_copies.cpp)
+# The checked hand-off from the parameterization to the later stages (needs only the mesh, so
+# a caller's own charts go straight to the spiral).
+zipit_module(atlas DEPENDS zipit::mesh SOURCES
+  src/atlas/cylinder_atlas.cpp)
+zipit_module(param DEPENDS zipit::decompose zipit::atlas SOURCES
   src/param/constraints.cpp src/param/symmetric_dirichlet.cpp src/param/symmetric_dirichlet_problem.cpp
   src/param/suitesparse_lock.cpp src/param/sparse_cholesky.cpp src/param/reduced_hessian.cpp
   src/param/symmetric_dirichlet_solver.cpp src/param/initial_parameterization.cpp
-  src/param/parameterization.cpp src/param/openmp_inline.cpp)
-zipit_module(spiral DEPENDS zipit::param SOURCES
-  src/spiral/uv_locator.cpp src/spiral/spiral.cpp)
+  src/param/parameterization.cpp src/param/openmp_inline.cpp src/param/cylinder_atlas_from_param.cpp)
+zipit_module(spiral DEPENDS zipit::atlas SOURCES
+  src/spiral/uv_locator.cpp src/spiral/height_warp.cpp src/spiral/spiral_options.cpp
+  src/spiral/spiral.cpp)
 zipit_module(ribbon DEPENDS zipit::spiral SOURCES
   src/ribbon/ribbon.cpp src/ribbon/ribbon_boundary.cpp)
 zipit_module(unfold DEPENDS zipit::ribbon SOURCES
   src/unfold/unfold.cpp)
-zipit_module(plan DEPENDS zipit::unfold SOURCES
+# plan's pictures share the decomposition's colours and SVG text helpers.
+zipit_module(plan DEPENDS zipit::unfold zipit::decompose SOURCES
   src/plan/param_view.cpp src/plan/cut_plan.cpp src/plan/preview.cpp src/plan/fabrication.cpp)
 
 # zipit::zipit: the whole method behind one call (pipeline.hpp), and every stage with it.
@@ -63,7 +69,7 @@ set_target_properties(zipit PROPERTIES CXX_EXTENSIONS OFF POSITION_INDEPENDENT_C
 target_include_directories(zipit PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(zipit PUBLIC zipit::plan)
+target_link_libraries(zipit PUBLIC zipit::plan zipit::param)
 zipit_target_warnings(zipit)
 
 # SuiteSparse CHOLMOD, when found, factorizes the parameterization's Hessians faster than

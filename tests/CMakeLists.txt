@@ -16,6 +16,7 @@ add_executable(zipit_tests
   test_cli.cpp
   test_parameterization.cpp
   test_optimizer.cpp
+  test_atlas.cpp
   test_param_view.cpp
   test_cli_param.cpp
   test_cut_plan.cpp

@@ -268,8 +268,9 @@ int run_param(const std::string& mesh_path, int k, const std::string& labels_pat
   report["input"]["file"] = fs::path(mesh_path).filename().string();
 
   StagedOutputDir out(out_dir);
-  zipit::write_param_obj(out.file("param.obj"), d, param);
-  zipit::write_param_svg(out.file("param.svg"), d, param);
+  const zipit::CylinderAtlas atlas = zipit::cylinder_atlas_from_param(mesh, d, param);
+  zipit::write_param_obj(out.file("param.obj"), atlas);
+  zipit::write_param_svg(out.file("param.svg"), atlas);
   report["seconds"] = {{"read", seconds_read},
                        {"decomposition", seconds_decomposition},
                        {"param", seconds_param},
@@ -348,10 +349,10 @@ json make_report(const zipit::cli::MakeArgs& a, const zipit::Mesh& mesh, const z
 // spiral.svg and spiral.obj: the curve in the parameter domains and on the surface.
 void write_curve_files(StagedOutputDir& out, const zipit::PipelineResult& run, std::vector<std::string>& written) {
   zipit::ParamSvgOptions svg;
-  svg.curves = zipit::spiral_polylines(run.spiral, run.decomposition.cylinders.size());
+  svg.curves = zipit::spiral_polylines(run.atlas, run.spiral);
   svg.title = "spiral: " + std::to_string(run.decomposition.cylinders.size()) + " cylinders, width " +
               std::to_string(int(std::lround(run.width_mm))) + " mm";
-  zipit::write_param_svg(out.file("spiral.svg"), run.decomposition, run.param, svg);
+  zipit::write_param_svg(out.file("spiral.svg"), run.atlas, svg);
   zipit::write_spiral_obj(out.file("spiral.obj"), run.spiral);
   written.insert(written.end(), {"spiral.svg", "spiral.obj"});
 }

@@ -8,6 +8,7 @@
 
 #include "zipit/decompose/auto_decompose.hpp"
 #include "zipit/mesh/detail/stats.hpp"
+#include "zipit/param/cylinder_atlas_from_param.hpp"
 #include "zipit/mesh/error.hpp"
 
 namespace zipit {
@@ -83,19 +84,24 @@ void decompose_stage(const PipelineOptions& o, PipelineResult& r) {
   // order is named as such, before a width is picked from it.
   SpiralOptions early = o.spiral;
   early.width = o.width_mm > 0 ? o.width_mm : 1;
-  early.validate(r.decomposition);
+  early.validate(r.decomposition.adjacency);
+}
+
+void param_stage(const PipelineOptions& o, PipelineResult& r) {
+  r.param = parameterize(r.mesh, r.decomposition, o.param);
+  r.atlas = cylinder_atlas_from_param(r.mesh, r.decomposition, r.param);
 }
 
 void spiral_stage(const PipelineOptions& o, PipelineResult& r) {
   SpiralOptions so = o.spiral;
-  so.order = so.order.empty() ? default_order(r.decomposition) : so.order;
+  so.order = so.order.empty() ? default_order(r.atlas) : so.order;
   r.width_mm = o.width_mm > 0 ? o.width_mm : default_width(r.mesh, r.decomposition, r.param, so.order);
   so.width = r.width_mm;
-  r.spiral = make_spiral(r.mesh, r.decomposition, r.param, so);
+  r.spiral = make_spiral(r.atlas, so);
 }
 
 void ribbon_stage(PipelineResult& r) {
-  r.ribbon = make_ribbon(r.mesh, r.decomposition, r.param, r.spiral);
+  r.ribbon = make_ribbon(r.mesh, r.atlas, r.spiral);
   r.ribbon_metrics = measure_ribbon(r.ribbon, r.mesh, 20000, r.decomposition.face_cylinder);
 }
 
@@ -123,7 +129,7 @@ PipelineResult run_pipeline(const Mesh& input, const PipelineOptions& o) {
   };
   [&] {
     if (!run(PipelineStage::decompose, "decomposition", [&] { decompose_stage(o, r); })) return;
-    if (!run(PipelineStage::param, "param", [&] { r.param = parameterize(r.mesh, r.decomposition, o.param); })) return;
+    if (!run(PipelineStage::param, "param", [&] { param_stage(o, r); })) return;
     if (!run(PipelineStage::spiral, "spiral", [&] { spiral_stage(o, r); })) return;
     if (!run(PipelineStage::ribbon, "ribbon", [&] { ribbon_stage(r); })) return;
     if (!run(PipelineStage::unfold, "unfold", [&] { unfold_stage(o, r); })) return;
