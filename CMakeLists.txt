@@ -43,8 +43,8 @@ zipit_module(decompose DEPENDS zipit::mesh SOURCES
 zipit_module(param DEPENDS zipit::decompose SOURCES
   src/param/constraints.cpp src/param/symmetric_dirichlet.cpp src/param/symmetric_dirichlet_problem.cpp
   src/param/suitesparse_lock.cpp src/param/sparse_cholesky.cpp src/param/reduced_hessian.cpp
-  src/param/symmetric_dirichlet_solver.cpp src/param/initial_parameterization.cpp
-  src/param/parameterization.cpp src/param/openmp_inline.cpp)
+  src/param/solver_options.cpp src/param/symmetric_dirichlet_solver.cpp
+  src/param/initial_parameterization.cpp src/param/parameterization.cpp src/param/openmp_inline.cpp)
 zipit_module(spiral DEPENDS zipit::param SOURCES
   src/spiral/uv_locator.cpp src/spiral/spiral.cpp)
 zipit_module(ribbon DEPENDS zipit::spiral SOURCES

@@ -10,6 +10,7 @@
 #include "zipit/param/sparse_cholesky.hpp"
 #include "zipit/param/symmetric_dirichlet.hpp"
 #include "zipit/param/symmetric_dirichlet_problem.hpp"
+#include "zipit/param/symmetric_dirichlet_solver.hpp"
 
 namespace zipit {
 

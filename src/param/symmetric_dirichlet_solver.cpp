@@ -2,17 +2,13 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "zipit/mesh/error.hpp"
 #include "zipit/param/detail/symmetric_dirichlet_kernel.hpp"
 
 namespace zipit {
-
-void SolverOptions::validate(const std::string& prefix) const {
-  if (max_iterations < 0) throw OptionError(prefix + ".max_iterations", "must be >= 0");
-  if (!(relative_tolerance > 0)) throw OptionError(prefix + ".relative_tolerance", "must be positive");
-}
 
 namespace {
 

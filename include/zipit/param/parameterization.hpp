@@ -10,7 +10,7 @@
 #include "zipit/decompose/decomposition.hpp"
 #include "zipit/param/constraints.hpp"
 #include "zipit/param/initial_parameterization.hpp"
-#include "zipit/param/symmetric_dirichlet_solver.hpp"
+#include "zipit/param/solver_options.hpp"
 
 namespace zipit {
 

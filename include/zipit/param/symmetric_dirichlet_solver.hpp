@@ -2,42 +2,17 @@
 // Minimizes the symmetric Dirichlet energy of a SymmetricDirichletProblem over its unknowns z,
 // flip-free from a flip-free start: projected Newton or SLIM for the direction, then a line
 // search that never leaves the flip-free region (paper section 3.2).
-#include <functional>
 #include <optional>
-#include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "zipit/param/detail/reduced_hessian.hpp"
+#include "zipit/param/solver_options.hpp"
 #include "zipit/param/sparse_cholesky.hpp"
 #include "zipit/param/symmetric_dirichlet_problem.hpp"
 
 namespace zipit {
-
-enum class SolverMethod {
-  newton, ///< projected Newton: per-triangle Hessians of the symmetric Dirichlet energy made PSD
-  slim    ///< SLIM: local-global with reweighted proxy (Rabinovich et al. 2017)
-};
-
-/// Reported after every iteration, for progress displays.
-struct SolverProgress {
-  int iteration;
-  double energy; ///< normalized: divided by the total area, 4 for an isometry
-};
-
-struct SolverOptions {
-  SolverMethod method = SolverMethod::newton;
-  /// solve() stops after this many iterations (>= 0), counting those step() made before.
-  int max_iterations = 200;
-  /// Converged when one iteration lowers the energy by less than this fraction (> 0).
-  double relative_tolerance = 1e-6;
-  /// Called after every iteration; may be empty.
-  std::function<void(const SolverProgress&)> progress;
-
-  /// Throws zipit::OptionError naming `<prefix>.max_iterations` or `<prefix>.relative_tolerance`.
-  void validate(const std::string& prefix = "solver") const;
-};
 
 /// Why the solver stopped.
 enum class SolverStop {
@@ -54,7 +29,8 @@ struct SolverStep {
   std::optional<SolverStop> stop;  ///< set when this step converged (never max_iterations)
   double energy = 0;               ///< after the step
   double step_length = 0;          ///< alpha along the direction; 0 when nothing moved
-  double flip_free_step = 0;       ///< largest alpha before a triangle flips (may be +infinity)
+  double flip_free_step = 0;       ///< largest alpha before a triangle flips (+infinity: none
+                                   ///< ever does); 0 when no direction was searched
 };
 
 struct SolverResult {
@@ -73,6 +49,8 @@ public:
   /// start (X = N z + x0) with a flipped or degenerate triangle, where the energy is infinite.
   SymmetricDirichletSolver(const SymmetricDirichletProblem& problem, Eigen::VectorXd z,
                            SolverOptions options = {});
+  /// A temporary problem would not outlive the solver.
+  SymmetricDirichletSolver(SymmetricDirichletProblem&&, Eigen::VectorXd, SolverOptions = {}) = delete;
 
   /// One iteration: the method's direction, then the flip-free line search (max step from
   /// det J = 0, Armijo backtracking, then doubling while the energy keeps falling).

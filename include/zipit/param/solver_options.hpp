@@ -1,0 +1,33 @@
+#pragma once
+// The options of SymmetricDirichletSolver (symmetric_dirichlet_solver.hpp), apart from the
+// solver so that option holders such as ParamOptions need not include it.
+#include <functional>
+#include <string>
+
+namespace zipit {
+
+enum class SolverMethod {
+  newton, ///< projected Newton: per-triangle Hessians of the symmetric Dirichlet energy made PSD
+  slim    ///< SLIM: local-global with reweighted proxy (Rabinovich et al. 2017)
+};
+
+/// Reported after every iteration, for progress displays.
+struct SolverProgress {
+  int iteration;
+  double energy; ///< normalized: divided by the total area, 4 for an isometry
+};
+
+struct SolverOptions {
+  SolverMethod method = SolverMethod::newton;
+  /// solve() stops after this many iterations (>= 0), counting those step() made before.
+  int max_iterations = 200;
+  /// Converged when one iteration lowers the energy by less than this fraction (> 0).
+  double relative_tolerance = 1e-6;
+  /// Called after every iteration; may be empty.
+  std::function<void(const SolverProgress&)> progress;
+
+  /// Throws zipit::OptionError naming `<prefix>.max_iterations` or `<prefix>.relative_tolerance`.
+  void validate(const std::string& prefix = "solver") const;
+};
+
+} // namespace zipit
