@@ -47,7 +47,7 @@ zipit_module(atlas DEPENDS zipit::mesh SOURCES
 zipit_module(param DEPENDS zipit::decompose zipit::atlas SOURCES
   src/param/constraints.cpp src/param/symmetric_dirichlet.cpp src/param/symmetric_dirichlet_problem.cpp
   src/param/suitesparse_lock.cpp src/param/sparse_cholesky.cpp src/param/reduced_hessian.cpp
-  src/param/symmetric_dirichlet_solver.cpp src/param/initial_parameterization.cpp
+  src/param/solver_options.cpp src/param/symmetric_dirichlet_solver.cpp src/param/initial_parameterization.cpp
   src/param/parameterization.cpp src/param/openmp_inline.cpp src/param/cylinder_atlas_from_param.cpp)
 zipit_module(spiral DEPENDS zipit::atlas SOURCES
   src/spiral/uv_locator.cpp src/spiral/height_warp.cpp src/spiral/spiral_options.cpp
