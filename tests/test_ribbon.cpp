@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 
+#include "option_checks.hpp"
 #include "zipit/decompose/decomposition.hpp"
 #include "zipit/mesh/error.hpp"
 #include "zipit/param/parameterization.hpp"
@@ -245,6 +246,14 @@ TEST_CASE("ribbon: the T's ribbon is developable, unfolds exactly and fits the b
   tiny.bed_height = 12;
   tiny.margin = 1;
   CHECK_THROWS_WITH(unfold(p.ribbon, tiny), Catch::Contains("smaller than one triangle"));
+  std::string option = "none thrown";
+  try {
+    unfold(p.ribbon, tiny);
+  } catch (const OptionError& e) {
+    option = e.option();
+    CHECK_THAT(e.problem(), !Catch::Contains("--"));
+  }
+  CHECK(option == "unfold.bed_width");
 }
 
 TEST_CASE("ribbon: a user's own two-sided curve becomes a ribbon without the pipeline", "[ribbon]") {
@@ -264,4 +273,15 @@ TEST_CASE("ribbon: a user's own two-sided curve becomes a ribbon without the pip
   // Crossing rulings are refused.
   b.rulings = {{1, 15}, {2, 18}};
   CHECK_THROWS_WITH(triangulate_ribbon(b), Catch::Contains("cross"));
+}
+
+TEST_CASE("ribbon: bad unfold options are named by their field, not by a command-line flag", "[ribbon]") {
+  test::check_rejected<UnfoldOptions>({
+      {[](UnfoldOptions& o) { o.bed_width = -1; }, "unfold.bed_width"},
+      {[](UnfoldOptions& o) { o.bed_height = std::nan(""); }, "unfold.bed_height"},
+      {[](UnfoldOptions& o) { o.margin = -1; }, "unfold.margin"},
+      {[](UnfoldOptions& o) { o.margin = 250; }, "unfold.bed_height"}, // 400 mm less 2 x 250 mm
+      {[](UnfoldOptions& o) { o.ruling_search = -1; }, "unfold.ruling_search"},
+      {[](UnfoldOptions& o) { o.piece_height = 1.5; }, "unfold.piece_height"},
+  });
 }

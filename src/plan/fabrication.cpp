@@ -14,11 +14,14 @@ namespace zipit {
 
 
 void PlanOptions::validate() const {
-  if (!(marker_spacing > 0) || !std::isfinite(marker_spacing)) throw Error("the marker spacing must be positive");
+  auto positive = [](double mm) { return mm > 0 && std::isfinite(mm); };
+  if (!positive(marker_spacing)) throw OptionError("plan.marker_spacing", "must be a positive number of mm");
   if (!(seam_allowance >= 0) || !std::isfinite(seam_allowance)) {
-    throw Error("--seam-allowance must be a number of mm >= 0 (got " + detail::short_number(seam_allowance) + ")");
+    throw OptionError("plan.seam_allowance",
+                      "must be a number of mm >= 0 (got " + detail::short_number(seam_allowance) + ")");
   }
-  if (!(tick_mm > 0) || !(text_mm > 0)) throw Error("marker sizes must be positive");
+  if (!positive(tick_mm)) throw OptionError("plan.tick_mm", "must be a positive number of mm");
+  if (!positive(text_mm)) throw OptionError("plan.text_mm", "must be a positive number of mm");
 }
 
 namespace {

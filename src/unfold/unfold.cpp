@@ -80,18 +80,19 @@ struct Extents {
 } // namespace
 
 void UnfoldOptions::validate() const {
-  if (!(bed_width > 0) || !(bed_height > 0) || !std::isfinite(bed_width) || !std::isfinite(bed_height)) {
-    throw Error("the bed size must be two positive numbers of mm, as --bed WxH");
+  if (!(bed_width > 0) || !std::isfinite(bed_width)) throw OptionError("unfold.bed_width", "must be a positive number of mm");
+  if (!(bed_height > 0) || !std::isfinite(bed_height)) {
+    throw OptionError("unfold.bed_height", "must be a positive number of mm");
   }
-  if (!(margin >= 0)) throw Error("the sheet margin must be >= 0");
+  if (!(margin >= 0)) throw OptionError("unfold.margin", "must be a number of mm >= 0");
   if (2 * margin >= std::min(bed_width, bed_height)) {
     std::ostringstream s;
     s << "the bed " << bed_width << "x" << bed_height << " mm leaves no room inside the " << margin
-      << " mm kept free at its edges; give a larger --bed";
-    throw Error(s.str());
+      << " mm kept free at its edges; give a larger bed";
+    throw OptionError(bed_width <= bed_height ? "unfold.bed_width" : "unfold.bed_height", s.str());
   }
-  if (ruling_search < 0) throw Error("ruling_search must be >= 0");
-  if (!(piece_height > 0 && piece_height <= 1)) throw Error("piece_height must be in (0, 1]");
+  if (ruling_search < 0) throw OptionError("unfold.ruling_search", "must be >= 0");
+  if (!(piece_height > 0 && piece_height <= 1)) throw OptionError("unfold.piece_height", "must be in (0, 1]");
 }
 
 bool triangles_overlap(const std::array<Eigen::Vector2d, 3>& a, const std::array<Eigen::Vector2d, 3>& b) {
@@ -201,8 +202,8 @@ Layout unfold(const Ribbon& ribbon, const UnfoldOptions& options) {
       if (ext.fit(W, H) < 0) {
         std::ostringstream s;
         s << "the bed " << options.bed_width << "x" << options.bed_height << " mm (less a " << options.margin
-          << " mm margin) is smaller than one triangle of the ribbon; give a larger --bed or a narrower --width";
-        throw Error(s.str());
+          << " mm margin) is smaller than one triangle of the ribbon; give a larger bed or a narrower ribbon";
+        throw OptionError("unfold.bed_width", s.str());
       }
       piece_of[std::size_t(root.triangle)] = pid;
       order.push_back({root.triangle, root.parent, 0, 0});

@@ -16,7 +16,8 @@ struct PlanOptions {
   double seam_allowance = 0;  ///< mm added around every outline (0: cut on the sewing line)
   double tick_mm = 3;         ///< length of a marker tick, drawn into the piece
   double text_mm = 4;         ///< height of marker and piece numbers
-  void validate() const;      ///< throws zipit::Error
+  /// Throws zipit::OptionError naming the field ("plan.seam_allowance", ...).
+  void validate() const;
 };
 
 struct CutPlan {

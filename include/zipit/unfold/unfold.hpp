@@ -27,7 +27,8 @@ struct UnfoldOptions {
   /// the bed height): curved strips as long as the bed but only part of its height nest several
   /// to a sheet, where pieces spanning the bed's diagonal would each take a sheet of their own.
   double piece_height = 0.25;
-  void validate() const; ///< throws zipit::Error
+  /// Throws zipit::OptionError naming the field ("unfold.bed_width", "unfold.margin", ...).
+  void validate() const;
 };
 
 /// One flat piece, placed on its sheet (mm, sheet origin lower left).
@@ -59,7 +60,8 @@ struct Layout {
   int overlap_cuts = 0, bed_cuts = 0;
 };
 
-/// Throws zipit::Error if a single triangle does not fit the bed.
+/// Throws zipit::OptionError("unfold.bed_width", ...) if a single triangle does not fit the bed,
+/// zipit::Error for a ribbon without triangles.
 Layout unfold(const Ribbon& ribbon, const UnfoldOptions& options = {});
 
 /// Whether two triangles' interiors overlap, decided with exact predicates.
