@@ -48,7 +48,7 @@ zipit_module(spiral DEPENDS zipit::param SOURCES
 zipit_module(ribbon DEPENDS zipit::spiral SOURCES
   src/ribbon/ribbon.cpp src/ribbon/ribbon_boundary.cpp)
 zipit_module(unfold DEPENDS zipit::ribbon SOURCES
-  src/unfold/unfold.cpp)
+  src/unfold/flat_piece.cpp src/unfold/piece_growth.cpp src/unfold/nesting.cpp src/unfold/unfold.cpp)
 zipit_module(plan DEPENDS zipit::unfold SOURCES
   src/plan/param_view.cpp src/plan/cut_plan.cpp src/plan/preview.cpp src/plan/fabrication.cpp)
 

@@ -35,6 +35,6 @@ int main() {
   const zipit::Layout flat = zipit::unfold(ribbon, bed);
   const zipit::RibbonMetrics m = zipit::measure_ribbon(ribbon, ribbon.mesh(), 1000);
   std::printf("own ribbon: %zu triangles, %zu quads, %zu interior vertices, %zu pieces, edge error %.2e mm\n",
-              ribbon.triangles.size(), ribbon.quads, m.interior_vertices, flat.pieces.size(), flat.max_edge_error);
+              ribbon.mesh().number_of_faces(), ribbon.quads, m.interior_vertices, flat.pieces.size(), flat.max_edge_error);
   return m.interior_vertices == 0 && flat.max_edge_error < 1e-9 ? 0 : 1;
 }

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "option_checks.hpp"
+#include "ribbon_support.hpp"
 #include "zipit/decompose/decomposition.hpp"
 #include "zipit/mesh/error.hpp"
 #include "zipit/param/parameterization.hpp"
@@ -42,14 +43,13 @@ double flat_side_mismatch(const Ribbon& r, const Layout& layout, double& zipped_
   // Flat length of each ribbon boundary edge between two consecutive copies of one side.
   std::map<std::pair<int, int>, double> flat; // (curve point, side) -> length to the next point
   for (const FlatPiece& piece : layout.pieces) {
-    for (std::size_t i = 0; i < piece.outline.size(); ++i) {
-      const int a = piece.outline[i], b = piece.outline[(i + 1) % piece.outline.size()];
-      const RibbonVertex &va = r.vertices[std::size_t(piece.vertices[std::size_t(a)])],
-                         &vb = r.vertices[std::size_t(piece.vertices[std::size_t(b)])];
+    for (Halfedge h : piece.outline()) {
+      const Vertex a = piece.mesh().source(h), b = piece.mesh().target(h);
+      const RibbonVertex va = r.vertex(piece.ribbon_vertex(a)), vb = r.vertex(piece.ribbon_vertex(b));
       if (va.side == RibbonSide::open || va.side != vb.side) continue;
       const int lo = std::min(va.curve_point, vb.curve_point);
       if (std::abs(va.curve_point - vb.curve_point) != 1) continue;
-      flat[{lo, int(va.side)}] = (piece.positions[std::size_t(a)] - piece.positions[std::size_t(b)]).norm();
+      flat[{lo, int(va.side)}] = (piece.position(a) - piece.position(b)).norm();
     }
   }
   double worst = 0, left = 0, right = 0;
@@ -74,13 +74,57 @@ double flat_side_mismatch(const Ribbon& r, const Layout& layout, double& zipped_
 }
 
 void check_ribbon(const Ribbon& r) {
-  const RibbonMetrics m = measure_ribbon(r, r.mesh(), 100);
-  CHECK(m.interior_vertices == 0);
-  CHECK(r.triangles.size() == r.vertices.size() - 2);
-  // Each curve sample appears once per side, at one position.
+  const Mesh& m = r.mesh();
+  const RibbonMetrics metrics = measure_ribbon(r, m, 100);
+  CHECK(metrics.interior_vertices == 0);
+  CHECK(m.number_of_faces() == m.number_of_vertices() - 2);
+  // The named maps are there, and the accessors read them.
+  const auto arc = m.property_map<Vertex, double>("v:arc_length");
+  const auto side = m.property_map<Vertex, RibbonSide>("v:side");
+  const auto curve_point = m.property_map<Vertex, int>("v:curve_point");
+  REQUIRE(arc.second);
+  REQUIRE(side.second);
+  REQUIRE(curve_point.second);
+  REQUIRE(m.property_map<Vertex, int>("v:cylinder").second);
+  REQUIRE(m.property_map<Vertex, Eigen::Vector2d>("v:uv").second);
+  const auto ruling = m.property_map<Edge, bool>("e:ruling");
+  REQUIRE(ruling.second);
+  // Each curve sample appears once per side, both copies at one arc length; open-boundary
+  // points are no curve sample; no vertex is interior, seen from its halfedges.
   std::map<int, int> copies;
-  for (const auto& v : r.vertices) if (v.side != RibbonSide::open) copies[v.curve_point] += int(v.side);
+  std::map<int, double> arc_of;
+  for (Vertex v : m.vertices()) {
+    CHECK(arc.first[v] == r.arc_length(v));
+    CHECK(side.first[v] == r.side(v));
+    REQUIRE((r.side(v) == RibbonSide::open) == (r.curve_point(v) < 0));
+    REQUIRE(m.is_border(v));
+    if (r.side(v) == RibbonSide::open) continue;
+    copies[r.curve_point(v)] += int(r.side(v));
+    const auto [it, first] = arc_of.emplace(r.curve_point(v), r.arc_length(v));
+    if (!first) REQUIRE(it->second == r.arc_length(v));
+  }
   for (const auto& [point, sum] : copies) REQUIRE(sum == 0);
+  std::size_t border = 0;
+  for (Halfedge h : m.halfedges()) border += m.is_border(h);
+  CHECK(border == m.number_of_vertices()); // one loop through every vertex
+  // The rulings are the flagged edges, all inside the ribbon.
+  std::size_t flagged = 0;
+  for (Edge e : m.edges()) flagged += ruling.first[e];
+  CHECK(flagged == r.rulings().size());
+  for (Halfedge h : r.rulings()) {
+    REQUIRE(r.is_ruling(m.edge(h)));
+    REQUIRE_FALSE(m.is_border(m.edge(h)));
+    REQUIRE(m.source(h).idx() < m.target(h).idx());
+  }
+  // The libigl-style adapters list the same vertices and corners.
+  const Eigen::MatrixXd V = r.V();
+  const Eigen::MatrixXi F = r.F();
+  REQUIRE(V.rows() == Eigen::Index(m.number_of_vertices()));
+  for (Vertex v : m.vertices()) REQUIRE(V.row(Eigen::Index(v.idx())).transpose() == r.position(v));
+  for (Face f : m.faces()) {
+    const auto c = r.corners(f);
+    for (int k = 0; k < 3; ++k) REQUIRE(F(Eigen::Index(f.idx()), k) == int(c[std::size_t(k)].idx()));
+  }
 }
 
 double point_segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
@@ -94,45 +138,85 @@ double point_segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a
 double outline_distance(const FlatPiece& p, const FlatPiece& q) {
   double best = HUGE_VAL;
   for (const auto& [from, to] : {std::pair{&p, &q}, std::pair{&q, &p}}) {
-    const std::size_t n = to->outline.size();
-    for (int v : from->outline) {
-      for (std::size_t k = 0; k < n; ++k) {
-        best = std::min(best, point_segment_distance(from->positions[std::size_t(v)],
-                                                     to->positions[std::size_t(to->outline[k])],
-                                                     to->positions[std::size_t(to->outline[(k + 1) % n])]));
+    const std::vector<Halfedge> edges = to->outline();
+    for (Halfedge g : from->outline()) {
+      for (Halfedge h : edges) {
+        best = std::min(best, point_segment_distance(from->position(from->mesh().source(g)),
+                                                     to->position(to->mesh().source(h)),
+                                                     to->position(to->mesh().target(h))));
       }
     }
   }
   return best;
 }
 
+std::array<Eigen::Vector2d, 3> flat_triangle(const FlatPiece& piece, Face f) {
+  const auto c = piece.corners(f);
+  return {piece.position(c[0]), piece.position(c[1]), piece.position(c[2])};
+}
+
+// A piece copies ribbon faces corner by corner, keeps every edge's 3D length, lies in z = 0,
+// and its outline is its border, walked once as a closed chain of its own halfedges.
+void check_piece(const Ribbon& r, const FlatPiece& piece, double tolerance) {
+  const Mesh& m = piece.mesh();
+  REQUIRE(m.property_map<Vertex, Vertex>("v:ribbon_vertex").second);
+  REQUIRE(m.property_map<Face, Face>("f:ribbon_face").second);
+  for (Face f : m.faces()) {
+    const auto flat = piece.corners(f);
+    const auto curved = r.corners(piece.ribbon_face(f));
+    for (std::size_t k = 0; k < 3; ++k) REQUIRE(piece.ribbon_vertex(flat[k]) == curved[k]);
+  }
+  for (Vertex v : m.vertices()) REQUIRE(m.point(v).z() == 0);
+  for (Halfedge h : m.halfedges()) {
+    const double flat = (piece.position(m.source(h)) - piece.position(m.target(h))).norm();
+    const double curved =
+        (r.position(piece.ribbon_vertex(m.source(h))) - r.position(piece.ribbon_vertex(m.target(h)))).norm();
+    REQUIRE(flat == Approx(curved).margin(tolerance));
+  }
+  const std::vector<Halfedge> outline = piece.outline();
+  std::size_t border = 0;
+  for (Halfedge h : m.halfedges()) border += m.is_border(h);
+  REQUIRE(outline.size() == border);
+  REQUIRE(outline.size() == m.number_of_vertices()); // no vertex inside a piece either
+  for (std::size_t i = 0; i < outline.size(); ++i) {
+    const Halfedge h = outline[i];
+    REQUIRE_FALSE(m.is_border(h));
+    REQUIRE(m.is_border(m.opposite(h)));
+    REQUIRE(m.target(h) == m.source(outline[(i + 1) % outline.size()]));
+  }
+  CHECK(m.source(outline.front()).idx() == 0);
+}
+
 void check_layout(const Ribbon& r, const Layout& layout, const UnfoldOptions& uo) {
   CHECK(layout.flipped == 0);
   double longest = 0;
-  for (const auto& t : r.triangles) longest = std::max(longest, (r.vertices[std::size_t(t[0])].position - r.vertices[std::size_t(t[1])].position).norm());
+  for (Edge e : r.mesh().edges()) {
+    const Halfedge h = r.mesh().halfedge(e);
+    longest = std::max(longest, (r.position(r.mesh().source(h)) - r.position(r.mesh().target(h))).norm());
+  }
   CHECK(layout.max_edge_error <= 1e-9 * longest);
-  std::size_t triangles = 0;
+  std::vector<int> copies(r.mesh().number_of_faces(), 0);
   for (const FlatPiece& piece : layout.pieces) {
-    triangles += piece.triangles.size();
+    // Nesting turns pieces by quarter turns, whose sine and cosine are off by 1e-16.
+    check_piece(r, piece, 1e-9 * longest);
+    for (Face f : piece.mesh().faces()) ++copies[piece.ribbon_face(f).idx()];
     // Inside the bed, with its margin.
-    for (const auto& p : piece.positions) {
+    for (Vertex v : piece.mesh().vertices()) {
+      const Eigen::Vector2d p = piece.position(v);
       REQUIRE(p.x() >= uo.margin - 1e-9);
       REQUIRE(p.y() >= uo.margin - 1e-9);
       REQUIRE(p.x() <= uo.bed_width - uo.margin + 1e-9);
       REQUIRE(p.y() <= uo.bed_height - uo.margin + 1e-9);
     }
     // No two triangles of a piece overlap (all pairs: the test meshes are small).
-    for (std::size_t i = 0; i < piece.local_triangles.size(); ++i) {
-      std::array<Eigen::Vector2d, 3> a;
-      for (int k = 0; k < 3; ++k) a[std::size_t(k)] = piece.positions[std::size_t(piece.local_triangles[i][std::size_t(k)])];
-      for (std::size_t j = i + 1; j < piece.local_triangles.size(); ++j) {
-        std::array<Eigen::Vector2d, 3> b;
-        for (int k = 0; k < 3; ++k) b[std::size_t(k)] = piece.positions[std::size_t(piece.local_triangles[j][std::size_t(k)])];
-        REQUIRE_FALSE(triangles_overlap(a, b));
+    for (Face f : piece.mesh().faces()) {
+      for (Face g : piece.mesh().faces()) {
+        if (g.idx() <= f.idx()) continue;
+        REQUIRE_FALSE(triangles_overlap(flat_triangle(piece, f), flat_triangle(piece, g)));
       }
     }
   }
-  CHECK(triangles == r.triangles.size());
+  for (int c : copies) REQUIRE(c == 1); // every ribbon face in exactly one piece
   // Pieces on one sheet keep the margin between them (the gap a laser and a seam allowance need).
   for (std::size_t a = 0; a < layout.pieces.size(); ++a) {
     for (std::size_t b = 0; b < a; ++b) {
@@ -182,13 +266,13 @@ TEST_CASE("ribbon: a helix on a tube unfolds to one straight strip of the pitch'
   // in the plane, and the two are parallel at distance pitch * cos(helix angle).
   const FlatPiece& piece = layout.pieces[0];
   std::vector<Eigen::Vector2d> left, right;
-  for (std::size_t i = 0; i < piece.vertices.size(); ++i) {
-    const RibbonVertex& v = p.ribbon.vertices[std::size_t(piece.vertices[i])];
+  for (Vertex local : piece.mesh().vertices()) {
+    const RibbonVertex v = p.ribbon.vertex(piece.ribbon_vertex(local));
     // Away from the two ends, whose fills take chords of the polygonal tube.
     const int n = int(p.spiral.points.size());
     if (v.curve_point < n / 6 || v.curve_point > n - n / 6) continue;
-    if (v.side == RibbonSide::left) left.push_back(piece.positions[i]);
-    if (v.side == RibbonSide::right) right.push_back(piece.positions[i]);
+    if (v.side == RibbonSide::left) left.push_back(piece.position(local));
+    if (v.side == RibbonSide::right) right.push_back(piece.position(local));
   }
   auto line_fit = [](const std::vector<Eigen::Vector2d>& pts, Eigen::Vector2d& origin, Eigen::Vector2d& dir) {
     origin = pts.front();
@@ -258,21 +342,63 @@ TEST_CASE("ribbon: the T's ribbon is developable, unfolds exactly and fits the b
 
 TEST_CASE("ribbon: a user's own two-sided curve becomes a ribbon without the pipeline", "[ribbon]") {
   // A zig-zag strip: two sides of a straight cut, joined at the ends, rulings straight across.
-  RibbonBoundary b;
   const int n = 10;
-  for (int i = 0; i < n; ++i) b.cycle.push_back({Eigen::Vector3d(i, 0, 0.1 * i * i), RibbonSide::left, i, double(i)});
-  for (int i = n; i-- > 0;) b.cycle.push_back({Eigen::Vector3d(i, 1, 0.1 * i * i), RibbonSide::right, i, double(i)});
-  for (int i = 1; i + 1 < n; ++i) b.rulings.push_back({std::size_t(i), std::size_t(2 * n - 1 - i)});
+  RibbonBoundary b = test::strip_boundary(
+      n, [](int i) { return Eigen::Vector3d(i, 0, 0.1 * i * i); }, [](int i) { return Eigen::Vector3d(i, 1, 0.1 * i * i); });
   const Ribbon r = triangulate_ribbon(b);
   CHECK(r.quads == std::size_t(n - 3));
-  CHECK(r.triangles.size() == std::size_t(2 * n - 2));
+  CHECK(r.mesh().number_of_faces() == std::size_t(2 * n - 2));
   check_ribbon(r);
   const Layout layout = unfold(r);
   CHECK(layout.pieces.size() == 1);
   CHECK(layout.max_edge_error < 1e-12);
+  check_layout(r, layout, UnfoldOptions{});
   // Crossing rulings are refused.
   b.rulings = {{1, 15}, {2, 18}};
   CHECK_THROWS_WITH(triangulate_ribbon(b), Catch::Contains("cross"));
+}
+
+TEST_CASE("ribbon: a triangle soup becomes a ribbon only if it is a disk with all vertices on its boundary",
+          "[ribbon]") {
+  // A square split by its diagonal 0-2: the diagonal is the only ruling it can have.
+  std::vector<RibbonVertex> square;
+  for (const auto& [x, y] : {std::pair{0, 0}, {1, 0}, {1, 1}, {0, 1}}) {
+    square.push_back({Eigen::Vector3d(x, y, 0), RibbonSide::open, -1, 0});
+  }
+  const Ribbon r(square, {{0, 1, 2}, {0, 2, 3}}, {{2, 0}});
+  check_ribbon(r);
+  REQUIRE(r.rulings().size() == 1);
+  CHECK(r.mesh().source(r.rulings()[0]).idx() == 0); // lower index first, whichever way given
+  CHECK(r.corners(Face(1)) == std::array<Vertex, 3>{Vertex(0), Vertex(2), Vertex(3)});
+  CHECK_THROWS_WITH(Ribbon(square, {{0, 1, 2}, {0, 2, 3}}, {{1, 3}}), Catch::Contains("not an edge"));
+  CHECK_THROWS_WITH(Ribbon(square, {{0, 1, 2}, {0, 3, 2}}, {}), Catch::Contains("disk")); // flipped
+  CHECK_THROWS_WITH(Ribbon(square, {{0, 1, 2}}, {}), Catch::Contains("disk"));            // vertex 3 unused
+  CHECK_THROWS_WITH(Ribbon(square, {{0, 1, 7}, {0, 2, 3}}, {}), Catch::Contains("disk"));
+  // A fan around an interior vertex 4.
+  std::vector<RibbonVertex> fan = square;
+  fan.push_back({Eigen::Vector3d(0.5, 0.5, 0), RibbonSide::open, -1, 0});
+  CHECK_THROWS_WITH(Ribbon(fan, {{0, 1, 4}, {1, 2, 4}, {2, 3, 4}, {3, 0, 4}}, {}), Catch::Contains("disk"));
+  // Copies share the mesh and the maps stay valid.
+  const Ribbon copy = r;
+  CHECK(&copy.mesh() == &r.mesh());
+  CHECK(copy.is_ruling(copy.mesh().edge(copy.rulings()[0])));
+  CHECK(Ribbon().mesh().is_empty());
+}
+
+TEST_CASE("ribbon: a flat piece is refused unless it is a disk with all vertices on its boundary", "[ribbon]") {
+  const std::vector<Eigen::Vector2d> square{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  const std::vector<Vertex> from{Vertex(3), Vertex(2), Vertex(1), Vertex(0)};
+  const FlatPiece piece(square, from, {{0, 1, 2}, {0, 2, 3}}, {Face(5), Face(4)});
+  CHECK(piece.ribbon_vertex(Vertex(1)) == Vertex(2));
+  CHECK(piece.ribbon_face(Face(1)) == Face(4));
+  CHECK(piece.vertex_of(Vertex(0)) == Vertex(3));
+  CHECK(piece.vertex_of(Vertex(9)) == Mesh::null_vertex());
+  const std::vector<Halfedge> outline = piece.outline();
+  REQUIRE(outline.size() == 4);
+  for (std::size_t i = 0; i < 4; ++i) CHECK(piece.mesh().source(outline[i]).idx() == i); // counter-clockwise
+  CHECK_THROWS_WITH(FlatPiece(square, from, {{0, 1, 2}}, {Face(0)}), Catch::Contains("disk"));
+  CHECK_THROWS_WITH(FlatPiece(square, from, {{0, 1, 2}, {0, 2, 3}}, {Face(0)}), Catch::Contains("one ribbon face"));
+  CHECK(FlatPiece().outline().empty());
 }
 
 TEST_CASE("ribbon: bad unfold options are named by their field, not by a command-line flag", "[ribbon]") {

@@ -61,14 +61,14 @@ Outcome run_job(const Job& job) {
   Outcome o;
   try {
     const PipelineResult r = run_pipeline(job.mesh, job.options);
-    o.triangles = r.ribbon.triangles.size();
-    o.ribbon_vertices = r.ribbon.vertices.size();
+    o.triangles = r.ribbon.mesh().number_of_faces();
+    o.ribbon_vertices = r.ribbon.mesh().number_of_vertices();
     o.pieces = r.layout.pieces.size();
     o.sheets = r.layout.sheets;
     o.markers = r.plan.markers;
     o.zipper_length = r.plan.zipper_length;
     o.spiral_length = r.spiral.length;
-    for (const RibbonVertex& v : r.ribbon.vertices) o.ribbon_positions.push_back(v.position);
+    for (Vertex v : r.ribbon.mesh().vertices()) o.ribbon_positions.push_back(r.ribbon.position(v));
   } catch (...) {
     o.error = std::current_exception();
   }

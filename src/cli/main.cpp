@@ -427,7 +427,7 @@ int run_make(const zipit::cli::MakeArgs& a) {
     const double total = std::max(1e-12, run.plan.zipper_length);
     for (Eigen::Index f = 0; f < preview.F.rows(); ++f) {
       double s = 0;
-      for (int k = 0; k < 3; ++k) s += run.ribbon.vertices[std::size_t(preview.F(f, k))].arc_length;
+      for (int k = 0; k < 3; ++k) s += run.ribbon.arc_length(zipit::Vertex(preview.F(f, k)));
       preview.face_param[f] = std::clamp(s / 3 / total, 0.0, 1.0);
     }
     for (const auto& p : run.spiral.points) preview.curve.push_back(p.position);

@@ -68,14 +68,11 @@ namespace {
 std::map<std::pair<int, int>, double> flat_side_edges(const Ribbon& r, const Layout& layout) {
   std::map<std::pair<int, int>, double> flat;
   for (const FlatPiece& piece : layout.pieces) {
-    const std::size_t m = piece.outline.size();
-    for (std::size_t i = 0; i < m; ++i) {
-      const int a = piece.outline[i], b = piece.outline[(i + 1) % m];
-      const RibbonVertex& va = r.vertices[std::size_t(piece.vertices[std::size_t(a)])];
-      const RibbonVertex& vb = r.vertices[std::size_t(piece.vertices[std::size_t(b)])];
+    for (Halfedge h : piece.outline()) {
+      const Vertex a = piece.mesh().source(h), b = piece.mesh().target(h);
+      const RibbonVertex va = r.vertex(piece.ribbon_vertex(a)), vb = r.vertex(piece.ribbon_vertex(b));
       if (va.side == RibbonSide::open || va.side != vb.side || std::abs(va.curve_point - vb.curve_point) != 1) continue;
-      flat[{std::min(va.curve_point, vb.curve_point), int(va.side)}] =
-          (piece.positions[std::size_t(a)] - piece.positions[std::size_t(b)]).norm();
+      flat[{std::min(va.curve_point, vb.curve_point), int(va.side)}] = (piece.position(a) - piece.position(b)).norm();
     }
   }
   return flat;
@@ -105,15 +102,14 @@ double side_mismatch(const Ribbon& r, const Layout& layout) {
 double min_turn_radius(const Ribbon& r, const Layout& layout) {
   double best = std::numeric_limits<double>::infinity();
   for (const FlatPiece& piece : layout.pieces) {
-    const std::size_t m = piece.outline.size();
+    const std::vector<Halfedge> outline = piece.outline();
+    const std::size_t m = outline.size();
     for (std::size_t i = 0; i < m; ++i) {
-      const int ia = piece.outline[(i + m - 1) % m], ib = piece.outline[i], ic = piece.outline[(i + 1) % m];
-      const RibbonVertex& v = r.vertices[std::size_t(piece.vertices[std::size_t(ib)])];
-      const RibbonVertex& va = r.vertices[std::size_t(piece.vertices[std::size_t(ia)])];
-      const RibbonVertex& vc = r.vertices[std::size_t(piece.vertices[std::size_t(ic)])];
-      if (v.side == RibbonSide::open || va.side != v.side || vc.side != v.side) continue;
-      const Eigen::Vector2d a = piece.positions[std::size_t(ia)], b = piece.positions[std::size_t(ib)],
-                            c = piece.positions[std::size_t(ic)];
+      const Vertex ia = piece.mesh().source(outline[(i + m - 1) % m]), ib = piece.mesh().source(outline[i]),
+                   ic = piece.mesh().target(outline[i]);
+      const RibbonSide side = r.side(piece.ribbon_vertex(ib));
+      if (side == RibbonSide::open || r.side(piece.ribbon_vertex(ia)) != side || r.side(piece.ribbon_vertex(ic)) != side) continue;
+      const Eigen::Vector2d a = piece.position(ia), b = piece.position(ib), c = piece.position(ic);
       const double cross = std::abs((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
       if (cross <= 0) continue;
       best = std::min(best, (b - a).norm() * (c - b).norm() * (c - a).norm() / (2 * cross));
@@ -125,9 +121,9 @@ double min_turn_radius(const Ribbon& r, const Layout& layout) {
 json ribbon_report(const PipelineResult& run) {
   const RibbonMetrics& m = run.ribbon_metrics;
   return json{{"triangles", m.triangles},
-              {"vertices", run.ribbon.vertices.size()},
+              {"vertices", run.ribbon.mesh().number_of_vertices()},
               {"interior_vertices", m.interior_vertices},
-              {"rulings", run.ribbon.rulings.size()},
+              {"rulings", run.ribbon.rulings().size()},
               {"fill_regions", run.ribbon.fill_regions},
               {"fill_regions_uv", run.ribbon.fill_regions_uv},
               {"width_mm", run.width_mm},

@@ -1,5 +1,6 @@
 #include "zipit/plan/fabrication.hpp"
 
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -48,16 +49,23 @@ std::string exact(double v) {
   return std::string(buf, res.ptr);
 }
 
+// An OBJ face line, corners numbered from `base`.
+void write_obj_face(std::ostream& out, const std::array<Vertex, 3>& corners, std::size_t base) {
+  out << "f " << base + corners[0].idx() << " " << base + corners[1].idx() << " " << base + corners[2].idx() << "\n";
+}
+
 } // namespace
 
 void write_ribbon_obj(const std::filesystem::path& path, const Ribbon& ribbon) {
+  const Mesh& m = ribbon.mesh();
   std::ostringstream out;
-  out << "# zipit ribbon: " << ribbon.vertices.size() << " vertices (all on its boundary), "
-      << ribbon.triangles.size() << " triangles, mm\n";
-  for (const RibbonVertex& v : ribbon.vertices) {
-    out << "v " << exact(v.position.x()) << " " << exact(v.position.y()) << " " << exact(v.position.z()) << "\n";
+  out << "# zipit ribbon: " << m.number_of_vertices() << " vertices (all on its boundary), " << m.number_of_faces()
+      << " triangles, mm\n";
+  for (Vertex v : m.vertices()) {
+    const Eigen::Vector3d p = ribbon.position(v);
+    out << "v " << exact(p.x()) << " " << exact(p.y()) << " " << exact(p.z()) << "\n";
   }
-  for (const auto& t : ribbon.triangles) out << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
+  for (Face f : m.faces()) write_obj_face(out, ribbon.corners(f), 1);
   detail::write_file_atomically(path, out.str(), "OBJ file");
 }
 
@@ -69,14 +77,121 @@ void write_flat_obj(const std::filesystem::path& path, const Layout& layout) {
     const FlatPiece& p = layout.pieces[i];
     const double shift = p.sheet * (layout.sheet_width + 50);
     out << "o piece_" << i + 1 << "\n";
-    for (const auto& q : p.positions) out << "v " << exact(q.x() + shift) << " " << exact(q.y()) << " 0\n";
-    for (const auto& t : p.local_triangles) {
-      out << "f " << base + std::size_t(t[0]) << " " << base + std::size_t(t[1]) << " " << base + std::size_t(t[2]) << "\n";
+    for (Vertex v : p.mesh().vertices()) {
+      const Eigen::Vector2d q = p.position(v);
+      out << "v " << exact(q.x() + shift) << " " << exact(q.y()) << " 0\n";
     }
-    base += p.positions.size();
+    for (Face f : p.mesh().faces()) write_obj_face(out, p.corners(f), base);
+    base += p.mesh().number_of_vertices();
   }
   detail::write_file_atomically(path, out.str(), "OBJ file");
 }
+
+namespace {
+
+// The piece's outline to cut, or with a seam allowance the grown outline to cut and the
+// outline itself engraved as the sewing line.
+void add_outline(PlanSheet& sheet, const FlatPiece& piece, const std::vector<Halfedge>& outline,
+                 const PlanOptions& o) {
+  PlanPath path;
+  path.closed = true;
+  for (Halfedge h : outline) path.points.push_back(piece.position(piece.mesh().source(h)));
+  if (o.seam_allowance > 0) {
+    sheet.cut.push_back(offset_outline(path, o.seam_allowance).front());
+    sheet.marks.push_back(path);
+  } else {
+    sheet.cut.push_back(path);
+  }
+}
+
+// Zipper markers along the outline's zipper edges (each ribbon boundary edge is in one piece);
+// returns how many.
+int add_zipper_markers(PlanSheet& sheet, const Ribbon& ribbon, const FlatPiece& piece,
+                       const std::vector<Halfedge>& outline, const PlanOptions& o) {
+  int markers = 0;
+  for (Halfedge h : outline) {
+    const Vertex la = piece.mesh().source(h), lb = piece.mesh().target(h);
+    const Vertex a = piece.ribbon_vertex(la), b = piece.ribbon_vertex(lb);
+    const Eigen::Vector2d pa = piece.position(la), pb = piece.position(lb);
+    const Eigen::Vector2d inward = left_normal(pb - pa); // the outline runs counter-clockwise
+    if (ribbon.side(a) == RibbonSide::open || ribbon.side(a) != ribbon.side(b) ||
+        std::abs(ribbon.curve_point(a) - ribbon.curve_point(b)) != 1) {
+      continue;
+    }
+    const double sa = ribbon.arc_length(a), sb = ribbon.arc_length(b);
+    const double s0 = std::min(sa, sb), s1 = std::max(sa, sb);
+    if (!(s1 > s0)) continue;
+    for (long k = long(std::floor(s0 / o.marker_spacing)) + 1; double(k) * o.marker_spacing <= s1; ++k) {
+      const double s = double(k) * o.marker_spacing;
+      const double t = (s - sa) / (sb - sa);
+      const Eigen::Vector2d at = pa + t * (pb - pa);
+      tick(sheet, at, inward, o.tick_mm);
+      const Eigen::Vector2d d = (pb - pa).normalized();
+      sheet.labels.push_back({at + (o.tick_mm + 0.8 * o.text_mm) * inward, o.text_mm, reading_angle(d), std::to_string(k)});
+      ++markers;
+    }
+  }
+  return markers;
+}
+
+// The start, curve point 0's left copy, if it is on this piece; returns how many markers.
+int add_start(PlanSheet& sheet, const Ribbon& ribbon, const FlatPiece& piece, const std::vector<Halfedge>& outline,
+              const PlanOptions& o) {
+  int markers = 0;
+  const std::size_t m = outline.size();
+  for (std::size_t i = 0; i < m; ++i) {
+    const Vertex lv = piece.mesh().source(outline[i]);
+    const Vertex v = piece.ribbon_vertex(lv);
+    if (ribbon.curve_point(v) != 0 || ribbon.side(v) != RibbonSide::left) continue;
+    const Eigen::Vector2d at = piece.position(lv);
+    const Eigen::Vector2d next = piece.position(piece.mesh().target(outline[i]));
+    const Eigen::Vector2d prev = piece.position(piece.mesh().source(outline[(i + m - 1) % m]));
+    const Eigen::Vector2d inward = (left_normal(next - at) + left_normal(at - prev)).normalized();
+    tick(sheet, at, inward, 2 * o.tick_mm);
+    sheet.labels.push_back({at + (2 * o.tick_mm + o.text_mm) * inward, o.text_mm, 0, "START"});
+    ++markers;
+  }
+  return markers;
+}
+
+// The piece's number, in its largest triangle.
+void add_piece_number(PlanSheet& sheet, const FlatPiece& piece, std::size_t number, const PlanOptions& o) {
+  double best = -1;
+  Eigen::Vector2d centre = piece.position(*piece.mesh().vertices().begin());
+  for (Face f : piece.mesh().faces()) {
+    const auto t = piece.corners(f);
+    const Eigen::Vector2d a = piece.position(t[0]), b = piece.position(t[1]), c = piece.position(t[2]);
+    const double area = std::abs((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
+    if (area > best) best = area, centre = (a + b + c) / 3;
+  }
+  sheet.labels.push_back({centre, o.text_mm, 0, "P" + std::to_string(number)});
+}
+
+// Matching marks "Cn" on both sides of cut n.
+void add_cut_marks(CutPlan& plan, const Layout& layout, const PlanOptions& o) {
+  for (std::size_t ci = 0; ci < layout.cuts.size(); ++ci) {
+    const PieceCut& cut = layout.cuts[ci];
+    for (int pid : {cut.piece_a, cut.piece_b}) {
+      const FlatPiece& piece = layout.pieces[std::size_t(pid)];
+      const Vertex la = piece.vertex_of(cut.a), lb = piece.vertex_of(cut.b);
+      if (la == Mesh::null_vertex() || lb == Mesh::null_vertex()) continue;
+      PlanSheet& sheet = plan.sheets[std::size_t(piece.sheet)];
+      const Eigen::Vector2d pa = piece.position(la), pb = piece.position(lb);
+      // Inward: towards the piece's side of the cut edge (the outline runs a->b or b->a).
+      Eigen::Vector2d inward = left_normal(pb - pa);
+      const Mesh& m = piece.mesh();
+      const Halfedge back = m.halfedge(lb, la);
+      if (back != Mesh::null_halfedge() && !m.is_border(back) && m.is_border(m.opposite(back))) inward = -inward;
+      const Eigen::Vector2d mid = 0.5 * (pa + pb);
+      tick(sheet, mid, inward, o.tick_mm);
+      const Eigen::Vector2d d = (pb - pa).normalized();
+      sheet.labels.push_back({mid + (o.tick_mm + 0.8 * o.text_mm) * inward, o.text_mm, reading_angle(d),
+                              "C" + std::to_string(ci + 1)});
+    }
+  }
+}
+
+} // namespace
 
 CutPlan make_cut_plan(const Ribbon& ribbon, const Layout& layout, const PlanOptions& o) {
   o.validate();
@@ -86,91 +201,17 @@ CutPlan make_cut_plan(const Ribbon& ribbon, const Layout& layout, const PlanOpti
     s.width_mm = layout.sheet_width;
     s.height_mm = layout.sheet_height;
   }
-  for (const RibbonVertex& v : ribbon.vertices) plan.zipper_length = std::max(plan.zipper_length, v.arc_length);
-
+  plan.zipper_length = zipper_length(ribbon);
   for (std::size_t pi = 0; pi < layout.pieces.size(); ++pi) {
     const FlatPiece& piece = layout.pieces[pi];
     PlanSheet& sheet = plan.sheets[std::size_t(piece.sheet)];
-    PlanPath outline;
-    outline.closed = true;
-    for (int v : piece.outline) outline.points.push_back(piece.positions[std::size_t(v)]);
-    if (o.seam_allowance > 0) {
-      sheet.cut.push_back(offset_outline(outline, o.seam_allowance).front());
-      sheet.marks.push_back(outline); // the sewing line
-    } else {
-      sheet.cut.push_back(outline);
-    }
-    // Zipper markers along the outline's zipper edges (each ribbon boundary edge is in one piece).
-    const std::size_t m = piece.outline.size();
-    for (std::size_t i = 0; i < m; ++i) {
-      const int la = piece.outline[i], lb = piece.outline[(i + 1) % m];
-      const RibbonVertex& a = ribbon.vertices[std::size_t(piece.vertices[std::size_t(la)])];
-      const RibbonVertex& b = ribbon.vertices[std::size_t(piece.vertices[std::size_t(lb)])];
-      const Eigen::Vector2d pa = piece.positions[std::size_t(la)], pb = piece.positions[std::size_t(lb)];
-      const Eigen::Vector2d inward = left_normal(pb - pa); // the outline runs counter-clockwise
-      if (a.side == RibbonSide::open || a.side != b.side || std::abs(a.curve_point - b.curve_point) != 1) continue;
-      const double s0 = std::min(a.arc_length, b.arc_length), s1 = std::max(a.arc_length, b.arc_length);
-      if (!(s1 > s0)) continue;
-      for (long k = long(std::floor(s0 / o.marker_spacing)) + 1; double(k) * o.marker_spacing <= s1; ++k) {
-        const double s = double(k) * o.marker_spacing;
-        const double t = (s - a.arc_length) / (b.arc_length - a.arc_length);
-        const Eigen::Vector2d at = pa + t * (pb - pa);
-        tick(sheet, at, inward, o.tick_mm);
-        const Eigen::Vector2d d = (pb - pa).normalized();
-        sheet.labels.push_back({at + (o.tick_mm + 0.8 * o.text_mm) * inward, o.text_mm,
-                                reading_angle(d), std::to_string(k)});
-        ++plan.markers;
-      }
-    }
-    // The start: curve point 0's left copy.
-    for (std::size_t i = 0; i < m; ++i) {
-      const int lv = piece.outline[i];
-      const RibbonVertex& v = ribbon.vertices[std::size_t(piece.vertices[std::size_t(lv)])];
-      if (v.curve_point != 0 || v.side != RibbonSide::left) continue;
-      const Eigen::Vector2d at = piece.positions[std::size_t(lv)];
-      const Eigen::Vector2d next = piece.positions[std::size_t(piece.outline[(i + 1) % m])];
-      const Eigen::Vector2d prev = piece.positions[std::size_t(piece.outline[(i + m - 1) % m])];
-      const Eigen::Vector2d inward = (left_normal(next - at) + left_normal(at - prev)).normalized();
-      tick(sheet, at, inward, 2 * o.tick_mm);
-      sheet.labels.push_back({at + (2 * o.tick_mm + o.text_mm) * inward, o.text_mm, 0, "START"});
-      ++plan.markers;
-    }
-    // Piece number in its largest triangle.
-    double best = -1;
-    Eigen::Vector2d centre = piece.positions[0];
-    for (const auto& t : piece.local_triangles) {
-      const Eigen::Vector2d a = piece.positions[std::size_t(t[0])], b = piece.positions[std::size_t(t[1])],
-                            c = piece.positions[std::size_t(t[2])];
-      const double area = std::abs((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
-      if (area > best) best = area, centre = (a + b + c) / 3;
-    }
-    sheet.labels.push_back({centre, o.text_mm, 0, "P" + std::to_string(pi + 1)});
+    const std::vector<Halfedge> outline = piece.outline();
+    add_outline(sheet, piece, outline, o);
+    plan.markers += add_zipper_markers(sheet, ribbon, piece, outline, o);
+    plan.markers += add_start(sheet, ribbon, piece, outline, o);
+    add_piece_number(sheet, piece, pi + 1, o);
   }
-  // Matching marks on both sides of every cut.
-  for (std::size_t ci = 0; ci < layout.cuts.size(); ++ci) {
-    const PieceCut& cut = layout.cuts[ci];
-    for (int pid : {cut.piece_a, cut.piece_b}) {
-      const FlatPiece& piece = layout.pieces[std::size_t(pid)];
-      int la = -1, lb = -1;
-      for (std::size_t i = 0; i < piece.vertices.size(); ++i) {
-        if (piece.vertices[i] == cut.a) la = int(i);
-        if (piece.vertices[i] == cut.b) lb = int(i);
-      }
-      if (la < 0 || lb < 0) continue;
-      PlanSheet& sheet = plan.sheets[std::size_t(piece.sheet)];
-      const Eigen::Vector2d pa = piece.positions[std::size_t(la)], pb = piece.positions[std::size_t(lb)];
-      // Inward: towards the piece's side of the cut edge (the outline runs a->b or b->a).
-      Eigen::Vector2d inward = left_normal(pb - pa);
-      for (std::size_t i = 0; i < piece.outline.size(); ++i) {
-        if (piece.outline[i] == lb && piece.outline[(i + 1) % piece.outline.size()] == la) inward = -inward;
-      }
-      const Eigen::Vector2d mid = 0.5 * (pa + pb);
-      tick(sheet, mid, inward, o.tick_mm);
-      const Eigen::Vector2d d = (pb - pa).normalized();
-      sheet.labels.push_back({mid + (o.tick_mm + 0.8 * o.text_mm) * inward, o.text_mm,
-                              reading_angle(d), "C" + std::to_string(ci + 1)});
-    }
-  }
+  add_cut_marks(plan, layout, o);
   for (const PlanSheet& s : plan.sheets) validate(s);
   return plan;
 }

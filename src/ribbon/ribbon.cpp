@@ -4,7 +4,6 @@
 #include <cmath>
 #include <map>
 #include <memory>
-#include <set>
 #include <stdexcept>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
@@ -15,12 +14,9 @@
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
-#include "zipit/decompose/decomposition.hpp"
-#include "zipit/decompose/detail/far_loop.hpp"
 #include "zipit/mesh/detail/stats.hpp"
 #include "zipit/mesh/error.hpp"
-#include "zipit/param/parameterization.hpp"
-#include "zipit/spiral/spiral.hpp"
+#include "zipit/ribbon/detail/disk_mesh.hpp"
 
 namespace zipit {
 
@@ -80,8 +76,8 @@ std::vector<std::array<int, 3>> cdt_polygon(const std::vector<Eigen::Vector2d>& 
 // of an interface differ by exactly that). Empty when the polygon touches more or other
 // cylinders, the walk does not close (around a junction's cone point it cannot) or the chart
 // polygon is not simple.
-std::vector<std::array<int, 3>> cdt_across_interface(const RibbonBoundary& b, const std::vector<RibbonVertex>& vertices,
-                                                     const std::vector<std::size_t>& poly) {
+std::vector<std::array<int, 3>> cdt_across_interface(const RibbonBoundary& b, const std::vector<std::size_t>& poly) {
+  const std::vector<RibbonVertex>& vertices = b.cycle;
   if (b.shared_points.empty() || b.periods.empty()) return {};
   const int c0 = vertices[poly[0]].cylinder;
   int c1 = -1;
@@ -169,44 +165,14 @@ std::vector<std::array<int, 3>> fill_polygon(const std::vector<Eigen::Vector3d>&
   return out;
 }
 
-} // namespace
+// The rulings that are chords of the cycle (not boundary edges), as intervals [a, b] of it,
+// outer ones first where they start together: non-crossing chords nest like brackets.
+struct Chord {
+  std::size_t a, b;
+};
 
-Eigen::MatrixXd Ribbon::V() const {
-  Eigen::MatrixXd v(Eigen::Index(vertices.size()), 3);
-  for (std::size_t i = 0; i < vertices.size(); ++i) v.row(Eigen::Index(i)) = vertices[i].position.transpose();
-  return v;
-}
-
-Eigen::MatrixXi Ribbon::F() const {
-  Eigen::MatrixXi f(Eigen::Index(triangles.size()), 3);
-  for (std::size_t i = 0; i < triangles.size(); ++i) {
-    for (int k = 0; k < 3; ++k) f(Eigen::Index(i), k) = triangles[i][std::size_t(k)];
-  }
-  return f;
-}
-
-Mesh Ribbon::mesh() const {
-  Mesh m;
-  for (const auto& v : vertices) m.add_vertex(point(v.position));
-  for (const auto& t : triangles) {
-    if (m.add_face(Vertex(Mesh::size_type(t[0])), Vertex(Mesh::size_type(t[1])), Vertex(Mesh::size_type(t[2]))) ==
-        Mesh::null_face()) {
-      throw std::logic_error("ribbon: the triangulation is not a manifold disk");
-    }
-  }
-  return m;
-}
-
-Ribbon triangulate_ribbon(const RibbonBoundary& b, const Mesh* surface) {
+std::vector<Chord> chords_of(const RibbonBoundary& b) {
   const std::size_t n = b.cycle.size();
-  if (n < 3) throw Error("a ribbon boundary needs at least three vertices");
-  for (const auto& v : b.cycle) {
-    if (!v.position.allFinite()) throw Error("a ribbon boundary vertex has a non-finite position");
-  }
-  // Chords as intervals [a, b] of the cycle; non-crossing chords nest like brackets.
-  struct Chord {
-    std::size_t a, b;
-  };
   std::vector<Chord> chords;
   for (const auto& r : b.rulings) {
     if (r[0] >= n || r[1] >= n || r[0] == r[1]) throw Error("a ruling names a vertex outside the ribbon boundary");
@@ -220,7 +186,11 @@ Ribbon triangulate_ribbon(const RibbonBoundary& b, const Mesh* surface) {
   chords.erase(std::unique(chords.begin(), chords.end(),
                            [](const Chord& x, const Chord& y) { return x.a == y.a && x.b == y.b; }),
                chords.end());
-  // Nesting tree: children[c + 1] lists the chords directly inside chord c (index 0: the root).
+  return chords;
+}
+
+// Nesting tree: children[c + 1] lists the chords directly inside chord c (index 0: the root).
+std::vector<std::vector<std::size_t>> nest(const std::vector<Chord>& chords) {
   std::vector<std::vector<std::size_t>> children(chords.size() + 1);
   std::vector<std::size_t> stack;
   for (std::size_t c = 0; c < chords.size(); ++c) {
@@ -231,96 +201,204 @@ Ribbon triangulate_ribbon(const RibbonBoundary& b, const Mesh* surface) {
     children[stack.empty() ? 0 : stack.back() + 1].push_back(c);
     stack.push_back(c);
   }
+  return children;
+}
 
-  Ribbon rb;
-  rb.vertices = b.cycle;
+// One region's polygon: the cycle from `first` to `last`, stepping over each chord inside it.
+std::vector<std::size_t> region_polygon(const std::vector<Chord>& chords, const std::vector<std::size_t>& inside,
+                                        std::size_t first, std::size_t last) {
+  std::vector<std::size_t> poly;
+  std::size_t at = first;
+  for (std::size_t c : inside) {
+    for (std::size_t i = at; i <= chords[c].a; ++i) poly.push_back(i);
+    at = chords[c].b;
+  }
+  for (std::size_t i = at; i <= last; ++i) poly.push_back(i);
+  return poly;
+}
+
+// The two triangles of the quad (a, a+1, b-1, b) between two rulings, in local indices: the
+// diagonal whose midpoint lies closer to the surface, or without one the shorter diagonal.
+std::vector<std::array<int, 3>> split_quad(const std::vector<RibbonVertex>& cycle, const std::vector<std::size_t>& quad,
+                                           const Tree* surface) {
+  const auto P = [&](std::size_t i) { return cycle[quad[i]].position; };
+  bool first_diagonal = (P(0) - P(2)).norm() < (P(1) - P(3)).norm();
+  if (surface) {
+    const double d02 = std::sqrt(CGAL::to_double(surface->squared_distance(point(0.5 * (P(0) + P(2))))));
+    const double d13 = std::sqrt(CGAL::to_double(surface->squared_distance(point(0.5 * (P(1) + P(3))))));
+    first_diagonal = d02 < d13;
+  }
+  if (first_diagonal) return {{0, 1, 2}, {0, 2, 3}};
+  return {{0, 1, 3}, {1, 2, 3}};
+}
+
+// A fill polygon in one cylinder's domain, unwrapped along the polygon, triangulated by the CDT;
+// empty when the walk goes around the cylinder or the chart polygon is not simple.
+std::vector<std::array<int, 3>> cdt_in_cylinder(const RibbonBoundary& b, const std::vector<std::size_t>& poly, int c) {
+  const double l = b.periods[std::size_t(c)];
+  std::vector<Eigen::Vector2d> flat{b.cycle[poly[0]].uv};
+  for (std::size_t i = 1; i <= poly.size(); ++i) {
+    const Eigen::Vector2d q = b.cycle[poly[i % poly.size()]].uv;
+    const double dx = q.x() - flat.back().x();
+    flat.emplace_back(flat.back().x() + dx - l * std::round(dx / l), q.y());
+  }
+  if ((flat.back() - flat.front()).norm() >= 1e-9 * l) return {};
+  flat.pop_back();
+  return cdt_polygon(flat);
+}
+
+// A fill region's triangles in local indices: a CDT in a flat chart where the polygon has one
+// (`in_uv` says so), CGAL's 3D hole filling otherwise.
+std::vector<std::array<int, 3>> triangulate_fill(const RibbonBoundary& b, const std::vector<std::size_t>& poly,
+                                                 bool& in_uv) {
+  std::vector<std::array<int, 3>> tris;
+  const int c = b.cycle[poly[0]].cylinder;
+  bool one_chart = c >= 0 && std::size_t(c) < b.periods.size();
+  for (std::size_t i : poly) one_chart = one_chart && b.cycle[i].cylinder == c;
+  if (one_chart) tris = cdt_in_cylinder(b, poly, c);
+  if (tris.empty() && !one_chart) tris = cdt_across_interface(b, poly);
+  in_uv = !tris.empty();
+  if (tris.empty()) {
+    std::vector<Eigen::Vector3d> pts;
+    for (std::size_t i : poly) pts.push_back(b.cycle[i].position);
+    tris = fill_polygon(pts);
+  }
+  return tris;
+}
+
+void check_cycle(const std::vector<RibbonVertex>& cycle) {
+  if (cycle.size() < 3) throw Error("a ribbon boundary needs at least three vertices");
+  for (const auto& v : cycle) {
+    if (!v.position.allFinite()) throw Error("a ribbon boundary vertex has a non-finite position");
+  }
+}
+
+// The triangles of all regions, in cycle indices with sorted corners (cycle order: one
+// orientation), and what triangulate_ribbon() counts of them.
+struct RegionTriangles {
+  std::vector<std::array<int, 3>> triangles;
+  std::size_t quads = 0, fill_regions = 0, fill_triangles = 0, fill_regions_uv = 0;
+
+  void add(const std::vector<std::size_t>& poly, const std::vector<std::array<int, 3>>& local) {
+    for (const auto& t : local) {
+      std::array<int, 3> g{int(poly[std::size_t(t[0])]), int(poly[std::size_t(t[1])]), int(poly[std::size_t(t[2])])};
+      std::sort(g.begin(), g.end());
+      triangles.push_back(g);
+    }
+  }
+};
+
+} // namespace
+
+Ribbon::Ribbon() : Ribbon({}, {}, {}) {}
+
+Ribbon::Ribbon(const std::vector<RibbonVertex>& vertices, const std::vector<std::array<int, 3>>& triangles,
+               const std::vector<std::array<std::size_t, 2>>& rulings) {
+  auto m = std::make_shared<Mesh>();
+  arc_length_ = m->add_property_map<Vertex, double>("v:arc_length", 0).first;
+  side_ = m->add_property_map<Vertex, RibbonSide>("v:side", RibbonSide::open).first;
+  curve_point_ = m->add_property_map<Vertex, int>("v:curve_point", -1).first;
+  cylinder_ = m->add_property_map<Vertex, int>("v:cylinder", -1).first;
+  uv_ = m->add_property_map<Vertex, Eigen::Vector2d>("v:uv", Eigen::Vector2d::Zero()).first;
+  ruling_ = m->add_property_map<Edge, bool>("e:ruling", false).first;
+  for (const RibbonVertex& rv : vertices) {
+    const Vertex v = m->add_vertex(point(rv.position));
+    arc_length_[v] = rv.arc_length;
+    side_[v] = rv.side;
+    curve_point_[v] = rv.curve_point;
+    cylinder_[v] = rv.cylinder;
+    uv_[v] = rv.uv;
+  }
+  if (!vertices.empty()) {
+    if (!detail::add_triangles(*m, triangles) || !detail::is_boundary_only_disk(*m)) {
+      throw Error("a ribbon's triangles must form a disk with every vertex on its boundary");
+    }
+  } else if (!triangles.empty()) {
+    throw Error("a ribbon's triangles name vertices it does not have");
+  }
+  for (const auto& r : rulings) {
+    const Mesh::size_type n = m->number_of_vertices();
+    const Halfedge h = r[0] < n && r[1] < n ? m->halfedge(Vertex(Mesh::size_type(std::min(r[0], r[1]))),
+                                                          Vertex(Mesh::size_type(std::max(r[0], r[1]))))
+                                            : Halfedge();
+    if (h == Halfedge()) throw Error("a ruling of the ribbon is not an edge of its triangles");
+    ruling_[m->edge(h)] = true;
+    rulings_.push_back(h);
+  }
+  mesh_ = std::move(m);
+}
+
+Eigen::Vector3d Ribbon::position(Vertex v) const { return vec(mesh_->point(v)); }
+
+RibbonVertex Ribbon::vertex(Vertex v) const {
+  return {position(v), side(v), curve_point(v), arc_length(v), cylinder(v), uv(v)};
+}
+
+std::array<Vertex, 3> Ribbon::corners(Face f) const { return detail::corners(*mesh_, f); }
+
+Eigen::MatrixXd Ribbon::V() const {
+  Eigen::MatrixXd v(Eigen::Index(mesh_->number_of_vertices()), 3);
+  for (Vertex x : mesh_->vertices()) v.row(Eigen::Index(x.idx())) = position(x).transpose();
+  return v;
+}
+
+Eigen::MatrixXi Ribbon::F() const {
+  Eigen::MatrixXi f(Eigen::Index(mesh_->number_of_faces()), 3);
+  for (Face x : mesh_->faces()) {
+    const auto c = corners(x);
+    for (int k = 0; k < 3; ++k) f(Eigen::Index(x.idx()), k) = int(c[std::size_t(k)].idx());
+  }
+  return f;
+}
+
+double zipper_length(const Ribbon& ribbon) {
+  double length = 0;
+  for (Vertex v : ribbon.mesh().vertices()) length = std::max(length, ribbon.arc_length(v));
+  return length;
+}
+
+Ribbon triangulate_ribbon(const RibbonBoundary& b, const Mesh* surface) {
+  check_cycle(b.cycle);
+  const std::size_t n = b.cycle.size();
+  const std::vector<Chord> chords = chords_of(b);
+  const std::vector<std::vector<std::size_t>> children = nest(chords);
   std::unique_ptr<Tree> tree;
   if (surface) {
     tree = std::make_unique<Tree>(faces(*surface).first, faces(*surface).second, *surface);
     tree->accelerate_distance_queries();
   }
-  auto add = [&](int x, int y, int z) {
-    std::array<int, 3> t{x, y, z};
-    std::sort(t.begin(), t.end()); // cycle order: consistent orientation
-    rb.triangles.push_back(t);
-  };
-  auto region = [&](std::size_t node, std::size_t first, std::size_t last, bool closed_by_chord) {
-    std::vector<std::size_t> poly;
-    std::size_t at = first;
-    for (std::size_t c : children[node]) {
-      for (std::size_t i = at; i <= chords[c].a; ++i) poly.push_back(i);
-      at = chords[c].b;
-    }
-    for (std::size_t i = at; i <= last; ++i) poly.push_back(i);
-    (void)closed_by_chord;
+  RegionTriangles out;
+  auto region = [&](std::size_t node, std::size_t first, std::size_t last) {
+    const std::vector<std::size_t> poly = region_polygon(chords, children[node], first, last);
     if (poly.size() < 3) return;
+    if (poly.size() == 3) return out.add(poly, {{0, 1, 2}});
     if (poly.size() == 4) {
-      // Between two rulings: (a, a+1, b-1, b) with chord (a, b) and the child chord (a+1, b-1).
-      const auto P = [&](std::size_t i) { return rb.vertices[poly[i]].position; };
-      bool first_diagonal = (P(0) - P(2)).norm() < (P(1) - P(3)).norm();
-      if (tree) {
-        const double d02 = std::sqrt(CGAL::to_double(tree->squared_distance(point(0.5 * (P(0) + P(2))))));
-        const double d13 = std::sqrt(CGAL::to_double(tree->squared_distance(point(0.5 * (P(1) + P(3))))));
-        first_diagonal = d02 < d13;
-      }
-      const int v0 = int(poly[0]), v1 = int(poly[1]), v2 = int(poly[2]), v3 = int(poly[3]);
-      if (first_diagonal) {
-        add(v0, v1, v2);
-        add(v0, v2, v3);
-      } else {
-        add(v0, v1, v3);
-        add(v1, v2, v3);
-      }
-      if (node != 0 && !children[node].empty()) ++rb.quads; else ++rb.fill_regions, rb.fill_triangles += 2;
+      out.add(poly, split_quad(b.cycle, poly, tree.get()));
+      if (node != 0 && !children[node].empty()) ++out.quads; else ++out.fill_regions, out.fill_triangles += 2;
       return;
     }
-    if (poly.size() == 3) {
-      add(int(poly[0]), int(poly[1]), int(poly[2]));
-      return;
-    }
-    // In one cylinder's domain, unwrapped along the polygon, if all its vertices lie there.
-    std::vector<std::array<int, 3>> tris;
-    const int c = rb.vertices[poly[0]].cylinder;
-    bool one_chart = c >= 0 && std::size_t(c) < b.periods.size();
-    for (std::size_t i : poly) one_chart = one_chart && rb.vertices[i].cylinder == c;
-    if (one_chart) {
-      const double l = b.periods[std::size_t(c)];
-      std::vector<Eigen::Vector2d> flat{rb.vertices[poly[0]].uv};
-      for (std::size_t i = 1; i <= poly.size(); ++i) {
-        const Eigen::Vector2d q = rb.vertices[poly[i % poly.size()]].uv;
-        const double dx = q.x() - flat.back().x();
-        flat.emplace_back(flat.back().x() + dx - l * std::round(dx / l), q.y());
-      }
-      // The walk must close without going around the cylinder.
-      if ((flat.back() - flat.front()).norm() < 1e-9 * l) {
-        flat.pop_back();
-        tris = cdt_polygon(flat);
-      }
-      if (!tris.empty()) ++rb.fill_regions_uv;
-    }
-    if (tris.empty() && !one_chart) {
-      tris = cdt_across_interface(b, rb.vertices, poly);
-      if (!tris.empty()) ++rb.fill_regions_uv;
-    }
-    if (tris.empty()) {
-      std::vector<Eigen::Vector3d> pts;
-      for (std::size_t i : poly) pts.push_back(rb.vertices[i].position);
-      tris = fill_polygon(pts);
-    }
-    for (const auto& t : tris) add(int(poly[std::size_t(t[0])]), int(poly[std::size_t(t[1])]), int(poly[std::size_t(t[2])]));
-    ++rb.fill_regions;
-    rb.fill_triangles += tris.size();
+    bool in_uv = false;
+    const std::vector<std::array<int, 3>> tris = triangulate_fill(b, poly, in_uv);
+    out.add(poly, tris);
+    ++out.fill_regions;
+    out.fill_triangles += tris.size();
+    out.fill_regions_uv += in_uv;
   };
-  region(0, 0, n - 1, false);
-  for (std::size_t c = 0; c < chords.size(); ++c) region(c + 1, chords[c].a, chords[c].b, true);
-  for (const Chord& c : chords) rb.rulings.push_back({c.a, c.b});
-  if (rb.triangles.size() != n - 2) {
-    throw std::logic_error("ribbon: " + std::to_string(rb.triangles.size()) + " triangles for a polygon of " +
+  region(0, 0, n - 1);
+  for (std::size_t c = 0; c < chords.size(); ++c) region(c + 1, chords[c].a, chords[c].b);
+  if (out.triangles.size() != n - 2) {
+    throw std::logic_error("ribbon: " + std::to_string(out.triangles.size()) + " triangles for a polygon of " +
                            std::to_string(n) + " vertices");
   }
+  std::vector<std::array<std::size_t, 2>> rulings;
+  for (const Chord& c : chords) rulings.push_back({c.a, c.b});
+  Ribbon rb(b.cycle, out.triangles, rulings);
+  rb.quads = out.quads;
+  rb.fill_regions = out.fill_regions;
+  rb.fill_triangles = out.fill_triangles;
+  rb.fill_regions_uv = out.fill_regions_uv;
   return rb;
 }
-
 
 namespace {
 
@@ -361,11 +439,11 @@ std::vector<std::array<Eigen::Vector3d, 3>> triangles_of(const Mesh& m, const st
 RibbonMetrics measure_ribbon(const Ribbon& ribbon, const Mesh& surface, std::size_t samples,
                              const std::vector<int>& face_cylinder) {
   RibbonMetrics m;
-  m.triangles = ribbon.triangles.size();
-  const Mesh rm = ribbon.mesh();
+  m.triangles = ribbon.mesh().number_of_faces();
+  const Mesh& rm = ribbon.mesh();
   for (Vertex v : rm.vertices()) m.interior_vertices += !rm.is_border(v, false);
   std::vector<double> lengths;
-  for (const auto& r : ribbon.rulings) lengths.push_back((ribbon.vertices[r[0]].position - ribbon.vertices[r[1]].position).norm());
+  for (Halfedge r : ribbon.rulings()) lengths.push_back((ribbon.position(rm.source(r)) - ribbon.position(rm.target(r))).norm());
   detail::mean_and_cv(lengths, m.width_mean, m.width_cv);
   const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(surface);
   m.bbox_diagonal = std::sqrt(std::pow(box.xmax() - box.xmin(), 2) + std::pow(box.ymax() - box.ymin(), 2) +

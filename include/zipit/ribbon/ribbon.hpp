@@ -15,6 +15,7 @@
 // Spiral.
 #include <array>
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
@@ -59,22 +60,71 @@ struct RibbonBoundary {
   std::vector<SharedPoint> shared_points;
 };
 
-/// A developable triangle mesh whose vertices are exactly the boundary cycle.
-struct Ribbon {
-  std::vector<RibbonVertex> vertices;            ///< the boundary cycle, in order
-  std::vector<std::array<int, 3>> triangles;     ///< consistently oriented (cycle order)
-  std::vector<std::array<std::size_t, 2>> rulings;
+/// A developable triangle mesh whose vertices are exactly the boundary cycle: a zipit::Mesh
+/// (vertex i = cycle vertex i; faces in the order triangulate_ribbon() made them, each with its
+/// corners in increasing index order, which is the disk's orientation) carrying the zipper
+/// correspondence in named property maps, one per RibbonVertex field:
+///
+///   "v:arc_length"   double           arc_length
+///   "v:side"         RibbonSide       side
+///   "v:curve_point"  int              curve_point
+///   "v:cylinder"     int              cylinder
+///   "v:uv"           Eigen::Vector2d  uv
+///   "e:ruling"       bool             whether the edge is a ruling
+///
+/// The mesh is a topological disk with every vertex on its one boundary loop (checked when it
+/// is made), so its dual graph is a tree. A Ribbon never changes once made: copies share one
+/// mesh, and mesh() can be copied (with its properties) to edit.
+class Ribbon {
+public:
+  /// No vertex, no face.
+  Ribbon();
+  /// The ribbon with these vertices (vertex i = vertices[i]), triangles (corner indices, all
+  /// oriented alike) and rulings (vertex index pairs, each an edge of the triangles). Throws
+  /// zipit::Error unless the triangles form a disk with every vertex on its boundary and every
+  /// ruling is one of its edges.
+  Ribbon(const std::vector<RibbonVertex>& vertices, const std::vector<std::array<int, 3>>& triangles,
+         const std::vector<std::array<std::size_t, 2>>& rulings);
+
+  const Mesh& mesh() const { return *mesh_; }
+
+  Eigen::Vector3d position(Vertex v) const;
+  double arc_length(Vertex v) const { return arc_length_[v]; }
+  RibbonSide side(Vertex v) const { return side_[v]; }
+  int curve_point(Vertex v) const { return curve_point_[v]; }
+  int cylinder(Vertex v) const { return cylinder_[v]; }
+  Eigen::Vector2d uv(Vertex v) const { return uv_[v]; }
+  /// All of the above at once.
+  RibbonVertex vertex(Vertex v) const;
+  bool is_ruling(Edge e) const { return ruling_[e]; }
+
+  /// The corners of f in the order the face was made (increasing vertex index).
+  std::array<Vertex, 3> corners(Face f) const;
+  /// Each ruling as the halfedge from its lower- to its higher-indexed vertex, in the order of
+  /// the chords along the boundary cycle.
+  const std::vector<Halfedge>& rulings() const { return rulings_; }
+
   std::size_t quads = 0;         ///< regions between two consecutive rulings
   std::size_t fill_regions = 0;  ///< regions without ruling correspondence
   std::size_t fill_triangles = 0;
   std::size_t fill_regions_uv = 0; ///< of those, triangulated by a CDT in a parameter domain
 
-  /// 3D positions (n x 3) and triangles (m x 3), libigl style.
+  /// 3D positions (#V x 3) and triangles (#F x 3, corners() as indices), libigl style.
   Eigen::MatrixXd V() const;
   Eigen::MatrixXi F() const;
-  /// The ribbon as a half-edge mesh (vertex i = cycle vertex i).
-  Mesh mesh() const;
+
+private:
+  std::shared_ptr<const Mesh> mesh_;
+  Mesh::Property_map<Vertex, double> arc_length_;
+  Mesh::Property_map<Vertex, RibbonSide> side_;
+  Mesh::Property_map<Vertex, int> curve_point_, cylinder_;
+  Mesh::Property_map<Vertex, Eigen::Vector2d> uv_;
+  Mesh::Property_map<Edge, bool> ruling_;
+  std::vector<Halfedge> rulings_;
 };
+
+/// The zipper's length: the largest arc length of a ribbon vertex (0 for none).
+double zipper_length(const Ribbon& ribbon);
 
 /// Triangulates the disk bounded by `boundary.cycle`. When `surface` is given, each quad between
 /// two rulings gets the diagonal whose midpoint lies closer to it; otherwise the shorter one.

@@ -4,12 +4,14 @@
 //
 // A triangulated disk without interior vertices unfolds exactly: its dual graph is a tree, and
 // laying the triangles out one by one along it keeps every edge length (to round-off). Pieces
-// grow depth-first along that tree; a triangle that would overlap its piece (tested with CGAL's
-// exact orientation predicate against nearby triangles from a grid) or push the piece beyond
-// the bed starts a new piece. The cut is moved back to the nearest ruling when one is close, so
+// grow depth-first along that tree, from the ribbon's face 0 across the opposite halfedges of
+// each triangle's edges; a triangle that would overlap its piece (tested with CGAL's exact
+// orientation predicate against nearby triangles from a grid) or push the piece beyond the bed
+// starts a new piece. The cut is moved back to the nearest ruling when one is close, so
 // cuts are straight, equally long on both sides, and sewn flat.
 #include <array>
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
@@ -31,20 +33,51 @@ struct UnfoldOptions {
   void validate() const;
 };
 
-/// One flat piece, placed on its sheet (mm, sheet origin lower left).
-struct FlatPiece {
-  int sheet = 0;
-  std::vector<int> triangles;            ///< ribbon triangle indices
-  std::vector<int> vertices;             ///< local vertex -> ribbon vertex
-  std::vector<Eigen::Vector2d> positions;///< local vertex positions on the sheet
-  std::vector<std::array<int, 3>> local_triangles; ///< same triangles in local indices
-  std::vector<int> outline;              ///< local vertices around the piece, counter-clockwise
-  double area = 0;                       ///< mm^2
+/// One flat piece, placed on its sheet (mm, sheet origin lower left): a zipit::Mesh whose points
+/// lie in z = 0 (vertices in the order they were laid out, faces in the order they were
+/// unfolded, each counter-clockwise with its corners in the order of the ribbon face it copies)
+/// with named property maps back to the ribbon:
+///
+///   "v:ribbon_vertex"  Vertex  the ribbon vertex a vertex copies
+///   "f:ribbon_face"    Face    the ribbon face a face copies
+///
+/// Like the ribbon it is a disk with every vertex on its boundary, and it never changes once
+/// made (copies share one mesh).
+class FlatPiece {
+public:
+  /// No vertex, no face.
+  FlatPiece();
+  /// positions and ribbon_vertices per vertex (#V each), triangles (local corner indices) and
+  /// ribbon_faces per face (#F each). Throws zipit::Error when the sizes differ or the
+  /// triangles do not form a disk with every vertex on its boundary.
+  FlatPiece(const std::vector<Eigen::Vector2d>& positions, const std::vector<Vertex>& ribbon_vertices,
+            const std::vector<std::array<int, 3>>& triangles, const std::vector<Face>& ribbon_faces);
+
+  int sheet = 0;   ///< the sheet it is placed on
+  double area = 0; ///< mm^2
+
+  const Mesh& mesh() const { return *mesh_; }
+  Eigen::Vector2d position(Vertex v) const;
+  Vertex ribbon_vertex(Vertex v) const { return ribbon_vertex_[v]; }
+  Face ribbon_face(Face f) const { return ribbon_face_[f]; }
+  /// The corners of f in the order they were given.
+  std::array<Vertex, 3> corners(Face f) const;
+  /// The piece's vertex copying `ribbon_vertex`, or Mesh::null_vertex() if it has none.
+  Vertex vertex_of(Vertex ribbon_vertex) const;
+  /// The border walked counter-clockwise (the piece on the left) from vertex 0: the piece's own
+  /// halfedges along it (the face of each is the piece's triangle there), target(h[i]) ==
+  /// source(h[i + 1]), each vertex once.
+  std::vector<Halfedge> outline() const;
+
+private:
+  std::shared_ptr<const Mesh> mesh_;
+  Mesh::Property_map<Vertex, Vertex> ribbon_vertex_;
+  Mesh::Property_map<Face, Face> ribbon_face_;
 };
 
 /// An edge where the ribbon was cut into two pieces.
 struct PieceCut {
-  int a = 0, b = 0;            ///< ribbon vertices of the edge
+  Vertex a, b;                 ///< ribbon vertices of the edge
   int piece_a = 0, piece_b = 0;
   bool ruling = false;
 };
