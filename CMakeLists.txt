@@ -50,7 +50,8 @@ zipit_module(ribbon DEPENDS zipit::spiral SOURCES
 zipit_module(unfold DEPENDS zipit::ribbon SOURCES
   src/unfold/flat_piece.cpp src/unfold/piece_growth.cpp src/unfold/nesting.cpp src/unfold/unfold.cpp)
 zipit_module(plan DEPENDS zipit::unfold SOURCES
-  src/plan/param_view.cpp src/plan/cut_plan.cpp src/plan/preview.cpp src/plan/fabrication.cpp)
+  src/plan/param_view.cpp src/plan/cut_plan.cpp src/plan/preview.cpp src/plan/fabrication.cpp
+  src/plan/zipper_metrics.cpp)
 
 # zipit::zipit: the whole method behind one call (pipeline.hpp), and every stage with it.
 add_library(zipit src/pipeline/pipeline.cpp)

@@ -13,6 +13,7 @@
 #include "zipit/ribbon/ribbon_boundary.hpp"
 #include "zipit/ribbon/ribbon.hpp"
 #include "zipit/mesh/shapes.hpp"
+#include "zipit/plan/zipper_metrics.hpp"
 #include "zipit/spiral/spiral.hpp"
 #include "zipit/unfold/unfold.hpp"
 
@@ -35,42 +36,6 @@ Pipeline run(Mesh mesh, const std::vector<int>& labels, const SpiralOptions& so,
   p.spiral = make_spiral(p.mesh, p.decomposition, p.param, so);
   p.ribbon = make_ribbon(p.mesh, p.decomposition, p.param, p.spiral);
   return p;
-}
-
-// Both copies of every zipped span of the curve, summed edge by edge in the flat layout; the
-// largest difference over all spans. Spans end at turns and at piece cuts (where a copy jumps).
-double flat_side_mismatch(const Ribbon& r, const Layout& layout, double& zipped_length) {
-  // Flat length of each ribbon boundary edge between two consecutive copies of one side.
-  std::map<std::pair<int, int>, double> flat; // (curve point, side) -> length to the next point
-  for (const FlatPiece& piece : layout.pieces) {
-    for (Halfedge h : piece.outline()) {
-      const Vertex a = piece.mesh().source(h), b = piece.mesh().target(h);
-      const RibbonVertex va = r.vertex(piece.ribbon_vertex(a)), vb = r.vertex(piece.ribbon_vertex(b));
-      if (va.side == RibbonSide::open || va.side != vb.side) continue;
-      const int lo = std::min(va.curve_point, vb.curve_point);
-      if (std::abs(va.curve_point - vb.curve_point) != 1) continue;
-      flat[{lo, int(va.side)}] = (piece.position(a) - piece.position(b)).norm();
-    }
-  }
-  double worst = 0, left = 0, right = 0;
-  zipped_length = 0;
-  int last = -2;
-  auto close = [&] {
-    worst = std::max(worst, std::abs(left - right));
-    left = right = 0;
-  };
-  for (const auto& [key, len] : flat) {
-    if (key.second != 1) continue;
-    auto other = flat.find({key.first, -1});
-    if (other == flat.end()) continue;
-    if (key.first != last + 1) close();
-    left += len;
-    right += other->second;
-    zipped_length += len;
-    last = key.first;
-  }
-  close();
-  return worst;
 }
 
 void check_ribbon(const Ribbon& r) {
@@ -226,9 +191,9 @@ void check_layout(const Ribbon& r, const Layout& layout, const UnfoldOptions& uo
       CHECK(outline_distance(p, q) >= uo.margin * (1 - 1e-9));
     }
   }
-  double zipped = 0;
-  CHECK(flat_side_mismatch(r, layout, zipped) < 1e-6);
-  CHECK(zipped > 0);
+  const ZipperMetrics zipper = measure_zipper(r, layout);
+  CHECK(zipper.side_mismatch < 1e-6);
+  CHECK(zipper.zipped_length > 0);
 }
 
 } // namespace

@@ -22,4 +22,5 @@
 #include "zipit/plan/cut_plan.hpp"
 #include "zipit/plan/fabrication.hpp"
 #include "zipit/plan/preview.hpp"
+#include "zipit/plan/zipper_metrics.hpp"
 #include "zipit/pipeline/pipeline.hpp"

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 
 #include "zipit/mesh/topology.hpp"
+#include "zipit/plan/zipper_metrics.hpp"
 
 namespace zipit::cli {
 using nlohmann::json;
@@ -62,62 +62,6 @@ json spiral_report(const Spiral& s) {
               {"heights", s.heights == SpiralHeights::surface ? "surface" : "parameter"}};
 }
 
-namespace {
-
-// Per (curve point, side): the flat outline edge to the next curve point of that side.
-std::map<std::pair<int, int>, double> flat_side_edges(const Ribbon& r, const Layout& layout) {
-  std::map<std::pair<int, int>, double> flat;
-  for (const FlatPiece& piece : layout.pieces) {
-    for (Halfedge h : piece.outline()) {
-      const Vertex a = piece.mesh().source(h), b = piece.mesh().target(h);
-      const RibbonVertex va = r.vertex(piece.ribbon_vertex(a)), vb = r.vertex(piece.ribbon_vertex(b));
-      if (va.side == RibbonSide::open || va.side != vb.side || std::abs(va.curve_point - vb.curve_point) != 1) continue;
-      flat[{std::min(va.curve_point, vb.curve_point), int(va.side)}] = (piece.position(a) - piece.position(b)).norm();
-    }
-  }
-  return flat;
-}
-
-} // namespace
-
-double side_mismatch(const Ribbon& r, const Layout& layout) {
-  const auto flat = flat_side_edges(r, layout);
-  double worst = 0, left = 0, right = 0;
-  int last = -2;
-  for (const auto& [key, len] : flat) {
-    if (key.second != int(RibbonSide::left)) continue;
-    const auto other = flat.find({key.first, int(RibbonSide::right)});
-    if (other == flat.end()) continue;
-    if (key.first != last + 1) {
-      worst = std::max(worst, std::abs(left - right));
-      left = right = 0;
-    }
-    left += len;
-    right += other->second;
-    last = key.first;
-  }
-  return std::max(worst, std::abs(left - right));
-}
-
-double min_turn_radius(const Ribbon& r, const Layout& layout) {
-  double best = std::numeric_limits<double>::infinity();
-  for (const FlatPiece& piece : layout.pieces) {
-    const std::vector<Halfedge> outline = piece.outline();
-    const std::size_t m = outline.size();
-    for (std::size_t i = 0; i < m; ++i) {
-      const Vertex ia = piece.mesh().source(outline[(i + m - 1) % m]), ib = piece.mesh().source(outline[i]),
-                   ic = piece.mesh().target(outline[i]);
-      const RibbonSide side = r.side(piece.ribbon_vertex(ib));
-      if (side == RibbonSide::open || r.side(piece.ribbon_vertex(ia)) != side || r.side(piece.ribbon_vertex(ic)) != side) continue;
-      const Eigen::Vector2d a = piece.position(ia), b = piece.position(ib), c = piece.position(ic);
-      const double cross = std::abs((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
-      if (cross <= 0) continue;
-      best = std::min(best, (b - a).norm() * (c - b).norm() * (c - a).norm() / (2 * cross));
-    }
-  }
-  return std::isfinite(best) ? best : 0;
-}
-
 json ribbon_report(const PipelineResult& run) {
   const RibbonMetrics& m = run.ribbon_metrics;
   return json{{"triangles", m.triangles},
@@ -129,7 +73,7 @@ json ribbon_report(const PipelineResult& run) {
               {"width_mm", run.width_mm},
               {"width_mean_mm", m.width_mean},
               {"width_cv", m.width_cv},
-              {"min_turn_radius_mm", min_turn_radius(run.ribbon, run.layout)},
+              {"min_turn_radius_mm", measure_zipper(run.ribbon, run.layout).min_turn_radius},
               {"hausdorff_mm", m.hausdorff},
               {"hausdorff_rel", m.hausdorff / m.bbox_diagonal},
               {"mean_distance_rel", m.mean_distance / m.bbox_diagonal}};
@@ -155,7 +99,7 @@ json zipper_report(const PipelineResult& run) {
   return json{{"length_mm", run.plan.zipper_length},
               {"markers", run.plan.markers},
               {"marker_spacing_mm", 50},
-              {"side_mismatch_mm", side_mismatch(run.ribbon, run.layout)}};
+              {"side_mismatch_mm", measure_zipper(run.ribbon, run.layout).side_mismatch}};
 }
 
 } // namespace zipit::cli

@@ -34,12 +34,4 @@ nlohmann::json ribbon_report(const PipelineResult& run);
 nlohmann::json unfold_report(const PipelineResult& run);
 nlohmann::json zipper_report(const PipelineResult& run);
 
-/// The smallest radius of the flat outlines' zipper sides (circle through three consecutive
-/// outline points), mm.
-double min_turn_radius(const Ribbon& ribbon, const Layout& layout);
-
-/// Largest |left - right| flat length over the zipped spans (runs of the curve between turns
-/// and piece cuts), mm.
-double side_mismatch(const Ribbon& ribbon, const Layout& layout);
-
 } // namespace zipit::cli
