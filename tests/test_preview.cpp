@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 
+#include "ribbon_support.hpp"
 #include "test_support.hpp"
 #include "zipit/mesh/error.hpp"
 #include "zipit/plan/preview.hpp"
@@ -234,4 +235,29 @@ TEST_CASE("preview: bad input is refused with a message", "[preview]") {
   o = {};
   o.ambient = 1.5;
   CHECK_THROWS_WITH(preview_of(in, o), Catch::Contains("ambient"));
+}
+
+TEST_CASE("preview: preview_input colours each ribbon face by where along the zipper it lies", "[preview]") {
+  // A strip along x whose arc length runs 0 .. n-1 on both sides.
+  const int n = 9;
+  const Ribbon ribbon = triangulate_ribbon(test::strip_boundary(
+      n, [](int i) { return Vector3d(10 * i, 0, 0); }, [](int i) { return Vector3d(10 * i, 10, 0); }));
+  const Layout layout = unfold(ribbon);
+  const CutPlan plan = make_cut_plan(ribbon, layout);
+  const std::vector<Vector3d> curve{{0, 5, 0}, {80, 5, 0}};
+  const PreviewInput in = preview_input(ribbon, curve, plan);
+  CHECK(in.V == ribbon.V());
+  CHECK(in.F == ribbon.F());
+  REQUIRE(in.face_param.size() == in.F.rows());
+  for (Face f : ribbon.mesh().faces()) {
+    double mean = 0;
+    for (Vertex v : ribbon.corners(f)) mean += ribbon.arc_length(v) / 3;
+    CHECK(in.face_param[Eigen::Index(f.idx())] == Approx(mean / (n - 1)).margin(1e-12));
+  }
+  CHECK(in.face_param.minCoeff() < 0.1);
+  CHECK(in.face_param.maxCoeff() > 0.9);
+  CHECK(in.curve == curve);
+  CHECK(in.sheets.size() == plan.sheets.size());
+  CHECK(in.title.empty());
+  CHECK(preview_of(in).find("<g id=\"ribbon\"") != std::string::npos);
 }

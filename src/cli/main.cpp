@@ -420,18 +420,9 @@ int run_make(const zipit::cli::MakeArgs& a) {
     }
     zipit::write_ribbon_obj(out.file("ribbon.obj"), run.ribbon);
     zipit::write_flat_obj(out.file("flat.obj"), run.layout);
-    zipit::PreviewInput preview;
-    preview.V = run.ribbon.V();
-    preview.F = run.ribbon.F();
-    preview.face_param.resize(preview.F.rows());
-    const double total = std::max(1e-12, run.plan.zipper_length);
-    for (Eigen::Index f = 0; f < preview.F.rows(); ++f) {
-      double s = 0;
-      for (int k = 0; k < 3; ++k) s += run.ribbon.arc_length(zipit::Vertex(preview.F(f, k)));
-      preview.face_param[f] = std::clamp(s / 3 / total, 0.0, 1.0);
-    }
-    for (const auto& p : run.spiral.points) preview.curve.push_back(p.position);
-    preview.sheets = run.plan.sheets;
+    std::vector<Eigen::Vector3d> curve;
+    for (const auto& p : run.spiral.points) curve.push_back(p.position);
+    zipit::PreviewInput preview = zipit::preview_input(run.ribbon, curve, run.plan);
     preview.title = fs::path(a.mesh).filename().string() + ": " + std::to_string(int(std::lround(run.plan.zipper_length / 10)) / 100.0).substr(0, 5) +
                     " m of zipper, " + std::to_string(run.layout.pieces.size()) + " pieces on " +
                     std::to_string(run.layout.sheets) + " sheets";

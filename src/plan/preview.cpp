@@ -330,4 +330,20 @@ void write_preview_svg(const fs::path& path, const PreviewInput& in, const Previ
   detail::write_file_atomically(path, out.str(), "preview SVG");
 }
 
+PreviewInput preview_input(const Ribbon& ribbon, const std::vector<Eigen::Vector3d>& curve, const CutPlan& plan) {
+  PreviewInput in;
+  in.V = ribbon.V();
+  in.F = ribbon.F();
+  in.face_param.resize(in.F.rows());
+  const double total = std::max(1e-12, zipper_length(ribbon));
+  for (Face f : ribbon.mesh().faces()) {
+    double s = 0;
+    for (Vertex v : ribbon.corners(f)) s += ribbon.arc_length(v);
+    in.face_param[Eigen::Index(f.idx())] = std::clamp(s / 3 / total, 0.0, 1.0);
+  }
+  in.curve = curve;
+  in.sheets = plan.sheets;
+  return in;
+}
+
 } // namespace zipit

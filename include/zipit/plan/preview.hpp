@@ -9,6 +9,8 @@
 #include <Eigen/Core>
 
 #include "zipit/plan/cut_plan.hpp"
+#include "zipit/plan/fabrication.hpp"
+#include "zipit/ribbon/ribbon.hpp"
 
 namespace zipit {
 
@@ -23,6 +25,11 @@ struct PreviewInput {
   std::vector<PlanSheet> sheets;      ///< the flat plan, drawn beside the 3D view
   std::string title;                  ///< caption on top ("" gives "zipit preview")
 };
+
+/// The preview of a ribbon and its plan: the ribbon's V() and F(); per face the mean arc length
+/// of its corners over the zipper's length (zipper_length(ribbon)), clamped to [0, 1]; `curve`
+/// (the zipper curve in 3D, mm) and the plan's sheets. The title is left for the caller.
+PreviewInput preview_input(const Ribbon& ribbon, const std::vector<Eigen::Vector3d>& curve, const CutPlan& plan);
 
 struct PreviewOptions {
   double width_px = 1600;     ///< picture width: the 3D view takes the left half, the sheets the right
