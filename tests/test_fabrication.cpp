@@ -46,6 +46,22 @@ TEST_CASE("fabrication: bad plan options are named by their field", "[fabricatio
   });
 }
 
+TEST_CASE("fabrication: markers every marker_spacing mm on both sides, and the spacing in the plan",
+          "[fabrication]") {
+  const Ribbon ribbon = straight_strip();
+  const Layout layout = unfold(ribbon);
+  REQUIRE(layout.pieces.size() == 1);
+  PlanOptions o;
+  o.marker_spacing = 40;
+  const CutPlan plan = make_cut_plan(ribbon, layout, o);
+  CHECK(plan.zipper_length == 300);
+  CHECK(plan.marker_spacing == 40);
+  CHECK(plan.markers == 2 * 7 + 1); // 40 .. 280 on both sides, and START
+  REQUIRE(plan.sheets.size() == 1);
+  REQUIRE(plan.sheets[0].cut.size() == 1);
+  CHECK(plan.sheets[0].cut[0].points.size() == ribbon.mesh().number_of_vertices());
+}
+
 TEST_CASE("fabrication: the OBJ files list the ribbon's and the pieces' vertices and faces", "[fabrication]") {
   const Ribbon ribbon = straight_strip();
   UnfoldOptions bed;

@@ -440,7 +440,7 @@ int run_make(const zipit::cli::MakeArgs& a) {
               << run.width_mm << " mm\n";
     std::cout << "  zipper    " << run.spiral.length / 1000 << " m";
     if (a.stop_after.empty()) {
-      std::cout << ", " << run.plan.markers << " markers every 50 mm\n"
+      std::cout << ", " << run.plan.markers << " markers every " << o.plan.marker_spacing << " mm\n"
                 << "  pieces    " << run.layout.pieces.size() << " on " << run.layout.sheets << " sheets of "
                 << a.bed << " mm (" << std::lround(100 * run.layout.utilization) << "% used)\n"
                 << "  distance  " << run.ribbon_metrics.hausdorff << " mm at most from the input ("

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "zipit/mesh/topology.hpp"
 #include "zipit/plan/zipper_metrics.hpp"
@@ -96,9 +97,13 @@ json unfold_report(const PipelineResult& run) {
 }
 
 json zipper_report(const PipelineResult& run) {
+  // Whole millimetres as an integer, as the report has always written the default 50.
+  const double spacing = run.plan.marker_spacing;
+  const bool whole = spacing == std::floor(spacing) && std::abs(spacing) < 1e15;
+  const json spacing_mm = whole ? json(std::int64_t(spacing)) : json(spacing);
   return json{{"length_mm", run.plan.zipper_length},
               {"markers", run.plan.markers},
-              {"marker_spacing_mm", 50},
+              {"marker_spacing_mm", spacing_mm},
               {"side_mismatch_mm", measure_zipper(run.ribbon, run.layout).side_mismatch}};
 }
 

@@ -202,6 +202,7 @@ CutPlan make_cut_plan(const Ribbon& ribbon, const Layout& layout, const PlanOpti
     s.height_mm = layout.sheet_height;
   }
   plan.zipper_length = zipper_length(ribbon);
+  plan.marker_spacing = o.marker_spacing;
   for (std::size_t pi = 0; pi < layout.pieces.size(); ++pi) {
     const FlatPiece& piece = layout.pieces[pi];
     PlanSheet& sheet = plan.sheets[std::size_t(piece.sheet)];

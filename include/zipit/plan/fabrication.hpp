@@ -25,6 +25,7 @@ struct CutPlan {
   /// Numbered zipper markers drawn (both sides count), plus one for the start.
   int markers = 0;
   double zipper_length = 0; ///< mm, along the curve (the zipper to buy)
+  double marker_spacing = 0; ///< mm between two numbered markers (PlanOptions::marker_spacing)
 };
 
 /// Marker k sits at arc length k * marker_spacing on both copies of the curve, so the two ticks
