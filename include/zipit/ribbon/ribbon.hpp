@@ -61,8 +61,8 @@ struct RibbonBoundary {
 };
 
 /// A developable triangle mesh whose vertices are exactly the boundary cycle: a zipit::Mesh
-/// (vertex i = cycle vertex i; faces in the order triangulate_ribbon() made them, each with its
-/// corners in increasing index order, which is the disk's orientation) carrying the zipper
+/// (vertex i = cycle vertex i; faces in the order they were made, from triangulate_ribbon()
+/// each with its corners in increasing index order, the cycle's orientation) carrying the zipper
 /// correspondence in named property maps, one per RibbonVertex field:
 ///
 ///   "v:arc_length"   double           arc_length
@@ -98,10 +98,10 @@ public:
   RibbonVertex vertex(Vertex v) const;
   bool is_ruling(Edge e) const { return ruling_[e]; }
 
-  /// The corners of f in the order the face was made (increasing vertex index).
+  /// The corners of f in the order the face was made with.
   std::array<Vertex, 3> corners(Face f) const;
-  /// Each ruling as the halfedge from its lower- to its higher-indexed vertex, in the order of
-  /// the chords along the boundary cycle.
+  /// Each ruling as the halfedge from its lower- to its higher-indexed vertex, in the order
+  /// given (triangulate_ribbon(): the chords' order along the boundary cycle).
   const std::vector<Halfedge>& rulings() const { return rulings_; }
 
   std::size_t quads = 0;         ///< regions between two consecutive rulings
