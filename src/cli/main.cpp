@@ -370,18 +370,9 @@ void write_plan_files(StagedOutputDir& out, const zipit::cli::MakeArgs& a, const
   zipit::write_flat_obj(out.file("flat.obj"), run.layout);
   zipit::PreviewOptions preview_options;
   preview_options.up = zipit::cli::parse_up(a.up);
-  zipit::PreviewInput preview;
-  preview.V = run.ribbon.V();
-  preview.F = run.ribbon.F();
-  preview.face_param.resize(preview.F.rows());
-  const double total = std::max(1e-12, run.plan.zipper_length);
-  for (Eigen::Index f = 0; f < preview.F.rows(); ++f) {
-    double s = 0;
-    for (int k = 0; k < 3; ++k) s += run.ribbon.vertices[std::size_t(preview.F(f, k))].arc_length;
-    preview.face_param[f] = std::clamp(s / 3 / total, 0.0, 1.0);
-  }
-  for (const auto& p : run.spiral.points) preview.curve.push_back(p.position);
-  preview.sheets = run.plan.sheets;
+  std::vector<Eigen::Vector3d> curve;
+  for (const auto& p : run.spiral.points) curve.push_back(p.position);
+  zipit::PreviewInput preview = zipit::preview_input(run.ribbon, curve, run.plan);
   preview.title = fs::path(a.mesh).filename().string() + ": " + std::to_string(int(std::lround(run.plan.zipper_length / 10)) / 100.0).substr(0, 5) +
                   " m of zipper, " + std::to_string(run.layout.pieces.size()) + " pieces on " +
                   std::to_string(run.layout.sheets) + " sheets";
@@ -395,7 +386,7 @@ void print_make_summary(const zipit::cli::MakeArgs& a, const zipit::PipelineResu
             << run.width_mm << " mm\n";
   std::cout << "  zipper    " << run.spiral.length / 1000 << " m";
   if (whole_run) {
-    std::cout << ", " << run.plan.markers << " markers every 50 mm\n"
+    std::cout << ", " << run.plan.markers << " markers every " << run.plan.marker_spacing << " mm\n"
               << "  pieces    " << run.layout.pieces.size() << " on " << run.layout.sheets << " sheets of "
               << a.bed << " mm (" << std::lround(100 * run.layout.utilization) << "% used)\n"
               << "  distance  " << run.ribbon_metrics.hausdorff << " mm at most from the input ("

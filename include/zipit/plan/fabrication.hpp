@@ -16,7 +16,8 @@ struct PlanOptions {
   double seam_allowance = 0;  ///< mm added around every outline (0: cut on the sewing line)
   double tick_mm = 3;         ///< length of a marker tick, drawn into the piece
   double text_mm = 4;         ///< height of marker and piece numbers
-  void validate() const;      ///< throws zipit::Error
+  /// Throws zipit::OptionError naming the field ("plan.seam_allowance", ...).
+  void validate() const;
 };
 
 struct CutPlan {
@@ -24,6 +25,7 @@ struct CutPlan {
   /// Numbered zipper markers drawn (both sides count), plus one for the start.
   int markers = 0;
   double zipper_length = 0; ///< mm, along the curve (the zipper to buy)
+  double marker_spacing = 0; ///< mm between two numbered markers (PlanOptions::marker_spacing)
 };
 
 /// Marker k sits at arc length k * marker_spacing on both copies of the curve, so the two ticks
