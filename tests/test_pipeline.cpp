@@ -50,7 +50,7 @@ TEST_CASE("pipeline: stop_after runs the stages up to it and leaves the later re
   CHECK(started == std::vector<std::string>{"decompose", "param", "spiral"});
   CHECK(curve.spiral.length > 0);
   CHECK(curve.width_mm > 0);
-  CHECK(curve.ribbon.vertices.empty());
+  CHECK(curve.ribbon.mesh().is_empty());
   CHECK(curve.layout.pieces.empty());
   CHECK(curve.plan.sheets.empty());
 
