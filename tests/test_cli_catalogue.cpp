@@ -7,11 +7,13 @@
 // Markdown table (input, what zipit said, exit code) to FILE, for the README and issue notes.
 #include <catch2/catch.hpp>
 
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -136,6 +138,9 @@ TEST_CASE("cli make: every entry of the bad-input catalogue exits with 2, one li
   const zipit::Mesh capsule = zipit::read_mesh(d / "capsule.off").mesh;
   const zipit::Mesh tee = zipit::read_mesh(test::project_data("t_shape.off")).mesh;
   fs::create_directories(d / "folder.off");
+  fs::create_symlink(d / "loop_b.off", d / "loop_a.off");
+  fs::create_symlink(d / "loop_a.off", d / "loop_b.off");
+  fs::create_symlink(d / "gone.off", d / "dangling.off");
 
   const std::vector<Case> cases{
       // -- the mesh file
@@ -150,13 +155,13 @@ TEST_CASE("cli make: every entry of the bad-input catalogue exits with 2, one li
       {"truncated OBJ (inside a face line)", file("trunc.obj", tetra_obj.substr(0, tetra_obj.size() - 3)) + auto2,
        "face 3 has 2 corners"},
       {"truncated OBJ (inside a vertex line)", file("trunc2.obj", before(tetra_obj, "v 0 0 1") + "v 0 0\n") + auto2,
-       "cannot parse OBJ file"},
+       "line 4: vertex 4 needs three coordinates"},
       {"truncated PLY (faces missing)", file("trunc.ply", before(tetra_ply, "3 1 2 3")) + auto2,
        "cannot parse PLY file"},
       {"truncated PLY (header cut)", file("trunc2.ply", before(tetra_ply, "element face")) + auto2,
-       "cannot parse PLY file"},
+       "has no 'end_header' line"},
       {"truncated ASCII STL", file("trunc.stl", before(tetra_stl_ascii(), "endloop\nendfacet\nendsolid")) + auto2,
-       "cannot parse STL file"},
+       "is truncated: it ends inside facet 3"},
       {"truncated binary STL", binary("trunc_binary.stl", tetra_stl_binary(4).substr(0, 84 + 2 * 50 + 20)) + auto2,
        "announces 4 triangles, so it should be 284 bytes, but it is 204 (truncated)"},
       {"binary STL announcing 2,000,000,000 triangles", binary("huge.stl", tetra_stl_binary(2000000000u)) + auto2,
@@ -174,6 +179,33 @@ TEST_CASE("cli make: every entry of the bad-input catalogue exits with 2, one li
        "refers to vertex 9, but the mesh has only 4 vertices"},
       {"negative vertex index", file("negative.off", replaced(tetra_off, "3 0 3 2", "3 0 -3 2")) + auto2,
        "refers to vertex -3"},
+      {"OFF listing more faces than its header says", file("extra.off", tetra_off + "3 0 1 2\n") + auto2,
+       "line 11: a face beyond the 4 faces the header announces"},
+      {"OFF with trailing garbage", file("junk.off", tetra_off + "garbage\n") + auto2,
+       "line 11: unexpected 'garbage' after the last of the 4 faces"},
+      {"OBJ index beyond the vertices (printed 1-based, as written)",
+       file("index.obj", replaced(tetra_obj, "f 1 4 3", "f 1 9 3")) + auto2,
+       "line 8: face 3 refers to vertex 9, but the file has only 4 vertices"},
+      {"OBJ index 0", file("zero.obj", replaced(tetra_obj, "f 1 4 3", "f 0 1 2")) + auto2, "OBJ counts vertices from 1"},
+      {"OBJ relative index reaching before the first vertex", file("back.obj", replaced(tetra_obj, "f 1 4 3", "f -5 1 2")) + auto2,
+       "refers to vertex -5 (5 back), but only 4 vertices come before it"},
+      {"OBJ statement that is not OBJ", file("what.obj", tetra_obj + "vx 1 2 3\n") + auto2, "'vx' is not an OBJ statement"},
+      {"OBJ with only line (l) elements", file("lines.obj", "v 0 0 0\nv 1 0 0\nl 1 2\n") + auto2,
+       "holds no faces, only 1 'l' elements"},
+      {"PLY without z", file("flat.ply", replaced(tetra_ply, "property float z\n", "")) + auto2,
+       "its vertices have no 'z' property"},
+      {"PLY with a negative index", file("negative.ply", replaced(tetra_ply, "3 0 3 2", "3 0 -3 2")) + auto2,
+       "face 3 refers to vertex -3;"},
+      {"UTF-16 text", binary("utf16.off", std::string("\xFF\xFEO\0F\0F\0", 8)) + auto2, "is UTF-16"},
+      {"coordinates near 1e300", file("far.off", replaced(tetra_off, "0 0 1\n", "0 0 1e300\n")) + auto2,
+       "vertex 3 has the coordinate 1e+300"},
+      {"coordinates near 1e-100",
+       file("tiny.off", "OFF\n4 4 0\n0 0 0\n1e-100 0 0\n0 1e-100 0\n0 0 1e-100\n" + tetra_off.substr(tetra_off.find("3 0 2 1"))) +
+           auto2,
+       "only 1e-100 across"},
+      {"a symbolic link loop", quoted(d / "loop_a.off") + auto2, "Too many levels of symbolic links"},
+      {"a file name too long for the system", quoted(d / (std::string(300, 'n') + ".off")) + auto2, "File name too long"},
+      {"a symbolic link to a missing file", quoted(d / "dangling.off") + auto2, "which does not exist"},
       {"non-manifold edge (three faces on one edge)", file("fin.off", strip_off(1, {"0.5 0.5 1"}, {"3 1 2 4"})) + auto2,
        "non-manifold edge (1, 2)"},
       {"non-manifold vertex (two cones touching at a vertex)",
@@ -232,6 +264,43 @@ TEST_CASE("cli make: every entry of the bad-input catalogue exits with 2, one li
     table += "| " + c.input + " | " + said + " | " + std::to_string(run.exit_code) + " |\n";
   }
   if (const char* path = std::getenv("ZIPIT_CATALOGUE_TABLE")) std::ofstream(path) << table;
+}
+
+// The other half of the reader rows: what other tools write and zipit once refused or misread
+// is read now, to the same tetrahedron (`zipit info`, exit 0, 4 faces).
+TEST_CASE("cli info: inputs other tools write are read", "[cli][catalogue]") {
+  test::ScratchDir dir;
+  const fs::path d = dir.path();
+  std::string upper_stl = tetra_stl_ascii();
+  for (char& c : upper_stl) c = char(std::toupper(static_cast<unsigned char>(c)));
+  std::string tabs_obj = tetra_obj;
+  for (char& c : tabs_obj) c = c == ' ' ? '\t' : c;
+  const std::string bom = "\xEF\xBB\xBF";
+  const std::vector<std::pair<std::string, std::string>> files{
+      {"tabs.obj", tabs_obj},
+      {"lines.obj", tetra_obj + "l 1 2\nl 3 4\n"},
+      {"relative.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf -4 -2 -3\nf -4 -3 -1\nf -3 -2 -1\nf -4 -1 -2\n"},
+      {"bom.off", bom + tetra_off},
+      {"bom.obj", bom + tetra_obj},
+      {"bom.stl", bom + tetra_stl_ascii()},
+      {"upper.stl", upper_stl},
+  };
+  for (const auto& [name, text] : files) {
+    INFO(name);
+    const test::Run run = test::zipit_cli("info --json " + quoted(test::write_text(d / name, text)), dir);
+    CHECK(run.exit_code == 0);
+    CHECK(run.err.empty());
+    std::ifstream out(d / "stdout.txt");
+    const std::string json((std::istreambuf_iterator<char>(out)), std::istreambuf_iterator<char>());
+    CHECK_THAT(json, Catch::Matchers::Contains("\"faces\": 4"));
+  }
+  // A labels file saved with a byte-order mark.
+  std::ifstream labels_in(test::project_data("t_shape.labels"));
+  const std::string labels((std::istreambuf_iterator<char>(labels_in)), std::istreambuf_iterator<char>());
+  const test::Run run = test::zipit_cli("decompose " + quoted(test::project_data("t_shape.off")) + " --labels " +
+                                            quoted(test::write_text(d / "bom.labels", bom + labels)),
+                                        dir);
+  CHECK(run.exit_code == 0);
 }
 
 #endif // ZIPIT_CLI_PATH

@@ -39,6 +39,14 @@ TEST_CASE("labels: comments, blank lines and several labels per line are accepte
   CHECK(parse("0#no space before the comment\n", 1) == FaceLabels{0});
 }
 
+TEST_CASE("labels: a UTF-8 byte-order mark is skipped, UTF-16 is named", "[labels]") {
+  CHECK(parse("\xEF\xBB\xBF" "0 1\n1\n", 3) == FaceLabels{0, 1, 1});
+  CHECK(parse("\xEF\xBB\xBF# comment first\n0\n", 1) == FaceLabels{0});
+  REQUIRE_THROWS_WITH(parse(std::string("\xFF\xFE" "0\0 \0", 6), 1), Contains("t.labels is UTF-16"));
+  // Only at the start: a mark inside the text is an error like any other stray bytes.
+  REQUIRE_THROWS_WITH(parse("0\n\xEF\xBB\xBF" "1\n", 2), Contains("line 2:") && Contains("is not an integer"));
+}
+
 TEST_CASE("labels: bad text is refused with the line number and the problem", "[labels][errors]") {
   SECTION("not an integer") {
     REQUIRE_THROWS_WITH(parse("0 0\n1 1.5\n", 4), Contains("t.labels, line 2: '1.5' is not an integer"));
@@ -83,6 +91,12 @@ TEST_CASE("labels: bad files are refused with a message naming the file", "[labe
   SECTION("directory") {
     std::filesystem::create_directories(dir / "folder.labels");
     REQUIRE_THROWS_WITH(read_labels(dir / "folder.labels", 3), Contains("is a directory"));
+  }
+  SECTION("a symbolic link loop is named by the system's reason") {
+    std::filesystem::create_symlink(dir / "b.labels", dir / "a.labels");
+    std::filesystem::create_symlink(dir / "a.labels", dir / "b.labels");
+    REQUIRE_THROWS_WITH(read_labels(dir / "a.labels", 3),
+                        Contains("cannot read labels file") && Contains("symbolic links") && !Contains("does not exist"));
   }
   SECTION("empty file") {
     REQUIRE_THROWS_WITH(read_labels(test::write_text(dir / "e.labels", ""), 3),

@@ -165,3 +165,32 @@ TEST_CASE("mesh_build: each bad soup is refused with a message naming the proble
     REQUIRE_THROWS_WITH(build_mesh(s), Contains("not orientable"));
   }
 }
+
+TEST_CASE("mesh_build: coordinates too large or a mesh too small are named as such", "[mesh_build][errors]") {
+  PolygonSoup huge = tetrahedron();
+  for (Point_3& p : huge.points) p = Point_3(p.x() * 1e300, p.y() * 1e300, p.z() * 1e300);
+  REQUIRE_THROWS_WITH(build_mesh(huge), Contains("vertex 2 has the coordinate 1e+300") && Contains("up to 1e+30") &&
+                                            !Contains("degenerate"));
+  PolygonSoup tiny = tetrahedron();
+  for (Point_3& p : tiny.points) p = Point_3(p.x() * 1e-100, p.y() * 1e-100, p.z() * 1e-100);
+  REQUIRE_THROWS_WITH(build_mesh(tiny), Contains("only 1e-100 across") && !Contains("degenerate"));
+  // Within the bounds the same shape builds: the check does not refuse real models.
+  for (double scale : {1e-25, 1e25}) {
+    PolygonSoup scaled = tetrahedron();
+    for (Point_3& p : scaled.points) p = Point_3(p.x() * scale, p.y() * scale, p.z() * scale);
+    CHECK(build_mesh(scaled).mesh.number_of_faces() == 4);
+  }
+  // An unused far-away point is dropped, not refused.
+  PolygonSoup stray = tetrahedron();
+  stray.points.emplace_back(1e300, 0, 0);
+  CHECK(build_mesh(stray).report.dropped_unused_vertices == 1);
+}
+
+TEST_CASE("mesh_build: the reader's notes come first in the report", "[mesh_build]") {
+  PolygonSoup s = quad_cube();
+  s.notes.push_back("skipped 2 'l' elements");
+  const BuiltMesh m = build_mesh(s);
+  REQUIRE(m.report.notes.size() == 2);
+  CHECK(m.report.notes[0] == "skipped 2 'l' elements");
+  CHECK_THAT(m.report.notes[1], Contains("split 6 faces"));
+}

@@ -8,6 +8,8 @@
 #include <system_error>
 
 #include "zipit/mesh/detail/atomic_file.hpp"
+#include "zipit/mesh/detail/input_file.hpp"
+#include "zipit/mesh/detail/text_lines.hpp"
 #include "zipit/mesh/error.hpp"
 
 namespace zipit {
@@ -87,6 +89,7 @@ FaceLabels parse_labels(std::istream& in, std::size_t face_count, const std::str
   lines.reserve(expected);
   std::size_t total = 0, line_no = 0, first_extra_line = 0;
   std::string line, token;
+  detail::skip_byte_order_mark(in, source_name);
   while (std::getline(in, line)) {
     ++line_no;
     line.erase(std::min(line.find('#'), line.size()));
@@ -121,17 +124,8 @@ FaceLabels parse_labels(std::istream& in, std::size_t face_count, const std::str
 }
 
 FaceLabels read_labels(const fs::path& path, std::size_t face_count) {
-  std::error_code ec;
-  const fs::file_status status = fs::status(path, ec);
-  if (status.type() == fs::file_type::not_found) {
-    throw Error("labels file " + quoted(path) + " does not exist");
-  }
-  if (ec) throw Error("cannot read labels file " + quoted(path) + ": " + ec.message());
-  if (fs::is_directory(status)) {
-    throw Error("labels file " + quoted(path) + " is a directory, not a file");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot open labels file " + quoted(path) + " for reading");
+  detail::check_input_file(path, "labels file");
+  std::ifstream in = detail::open_input_file(path, "labels file");
   return parse_labels(in, face_count, "labels file " + quoted(path));
 }
 

@@ -39,6 +39,39 @@ void check_points(const std::vector<Point_3>& points) {
   }
 }
 
+// Areas are computed from squared cross products, products of four coordinate differences: far
+// beyond these bounds they overflow to infinity or underflow to 0, and every face would read as
+// "degenerate". The bounds leave a wide margin (1e120 and 1e-120 stay far from the double range)
+// and cover any real model in any unit; the pipeline rescales the mesh to millimetres anyway.
+constexpr double largest_coordinate = 1e30, smallest_extent = 1e-30;
+
+void check_coordinate_range(const std::vector<Point_3>& points, const std::vector<std::vector<Index>>& polygons) {
+  double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  for (const auto& polygon : polygons) {
+    for (Index v : polygon) {
+      for (int k = 0; k < 3; ++k) {
+        const double c = points[v][k];
+        if (std::abs(c) > largest_coordinate) {
+          std::ostringstream s;
+          s << "vertex " << v << " has the coordinate " << c << "; zipit works with coordinates up to "
+            << largest_coordinate << " in size: rescale the model (its unit does not matter, zipit scales it "
+            << "to the size asked for)";
+          throw Error(s.str());
+        }
+        lo[k] = std::min(lo[k], c);
+        hi[k] = std::max(hi[k], c);
+      }
+    }
+  }
+  const double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+  if (extent < smallest_extent) {
+    std::ostringstream s;
+    s << "the mesh is only " << extent << " across (the largest side of its bounding box); zipit needs at least "
+      << smallest_extent << ": rescale the model (its unit does not matter, zipit scales it to the size asked for)";
+    throw Error(s.str());
+  }
+}
+
 void check_polygon(const std::vector<Index>& polygon, Index f, Index vertex_count) {
   if (polygon.size() < 3) {
     throw Error("face " + std::to_string(f) + " has " + std::to_string(polygon.size()) +
@@ -304,6 +337,7 @@ BuiltMesh build_mesh(PolygonSoup soup, const MeshCheckOptions& options) {
   for (Index f = 0; f < soup.polygons.size(); ++f) {
     check_polygon(soup.polygons[f], f, soup.points.size());
   }
+  check_coordinate_range(soup.points, soup.polygons);
 
   BuiltMesh result;
   std::vector<Triangle> tris;
@@ -375,6 +409,7 @@ BuiltMesh build_mesh(PolygonSoup soup, const MeshCheckOptions& options) {
   }
 
   BuildReport& report = result.report;
+  report.notes = std::move(soup.notes);
   if (report.triangulated_polygons) {
     report.notes.push_back("split " + std::to_string(report.triangulated_polygons) +
                            " faces with more than 3 corners into triangles");

@@ -3,7 +3,8 @@
 //
 // File format: whitespace-separated integers (any number per line), one per face in the mesh's
 // face order; `#` starts a comment that runs to the end of the line. -1 removes a face (holes,
-// open boundaries); 0, 1, 2, ... name the cylinders, numbered without gaps. For example
+// open boundaries); 0, 1, 2, ... name the cylinders, numbered without gaps. A UTF-8 byte-order
+// mark at the start (Windows editors write one) is skipped. For example
 //
 //   # left arm, right arm, stem
 //   0 0 0 1 1

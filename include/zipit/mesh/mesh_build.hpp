@@ -16,6 +16,8 @@ namespace zipit {
 struct PolygonSoup {
   std::vector<Point_3> points;
   std::vector<std::vector<std::size_t>> polygons;
+  /// What the reader skipped (e.g. an OBJ file's `l` elements); build_mesh() passes it on as notes.
+  std::vector<std::string> notes;
 };
 
 struct MeshCheckOptions {
@@ -40,7 +42,8 @@ struct BuiltMesh {
 };
 
 /// Validates `soup` and builds a triangle mesh from it. Throws zipit::Error naming the problem for:
-/// an empty soup, non-finite coordinates, polygons with fewer than 3 corners, indices out of range,
+/// an empty soup, non-finite coordinates, coordinates beyond 1e30 in size or a mesh less than
+/// 1e-30 across (where areas overflow or vanish), polygons with fewer than 3 corners, indices out of range,
 /// repeated corners, duplicate faces, non-manifold edges and vertices, non-orientable surfaces,
 /// degenerate (zero-area) triangles and, unless allowed, several connected components.
 /// Non-triangles are triangulated and inconsistent orientations fixed; both are reported.
