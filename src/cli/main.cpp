@@ -13,6 +13,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "decompose_outputs.hpp"
 #include "options.hpp"
 #include "report.hpp"
 #include "zipit/mesh/detail/stats.hpp"
@@ -48,29 +49,32 @@ int run_info(const std::string& mesh_path, bool as_json) {
 }
 
 // Writes the labels and the pictures of a segmentation; on failure no output is left behind.
-void write_decomposition_outputs(const fs::path& labels_path, const zipit::Mesh& mesh,
+void write_decomposition_outputs(const zipit::cli::DecompositionOutputs& files, const zipit::Mesh& mesh,
                                  const std::vector<int>& labels, const std::string& comment) {
-  fs::path svg = labels_path, ply = labels_path;
-  svg.replace_extension(".svg");
-  ply.replace_extension(".ply");
   std::vector<fs::path> written;
   try {
-    zipit::write_labels(labels_path, labels, comment);
-    written.push_back(labels_path);
-    zipit::write_segmentation_svg(svg, mesh, labels);
-    written.push_back(svg);
-    zipit::write_segmentation_ply(ply, mesh, labels);
-    written.push_back(ply);
+    zipit::write_labels(files.labels, labels, comment);
+    written.push_back(files.labels);
+    zipit::write_segmentation_svg(files.svg, mesh, labels);
+    written.push_back(files.svg);
+    zipit::write_segmentation_ply(files.ply, mesh, labels);
+    written.push_back(files.ply);
   } catch (...) {
     for (const fs::path& p : written) fs::remove(p);
     throw;
   }
-  std::cout << "wrote " << labels_path.string() << ", " << svg.string() << ", " << ply.string() << "\n";
+  std::cout << "wrote " << files.labels.string() << ", " << files.svg.string() << ", " << files.ply.string() << "\n";
 }
 
 int run_decompose(const std::string& mesh_path, int k, const std::string& labels_in,
                   const std::string& labels_out) {
   if ((k > 0) == !labels_in.empty()) throw zipit::Error("decompose: give either --auto K or --labels FILE");
+  const zipit::cli::DecompositionOutputs outputs = zipit::cli::decomposition_outputs(labels_out);
+  if (!labels_out.empty()) {
+    for (const fs::path& output : {outputs.labels, outputs.svg, outputs.ply}) {
+      zipit::cli::refuse_to_replace_inputs(output, {mesh_path, labels_in});
+    }
+  }
   const zipit::Mesh mesh = zipit::read_mesh(mesh_path).mesh;
   const auto start = std::chrono::steady_clock::now();
   std::vector<int> labels;
@@ -92,7 +96,7 @@ int run_decompose(const std::string& mesh_path, int k, const std::string& labels
     std::cout << ", seam " << c.seam.size() << " vertices\n";
   }
   if (!labels_out.empty()) {
-    write_decomposition_outputs(labels_out, mesh, labels,
+    write_decomposition_outputs(outputs, mesh, labels,
                                 "zipit decompose " + fs::path(mesh_path).filename().string() +
                                     (k > 0 ? " --auto " + std::to_string(k) : " --labels " + labels_in));
   }

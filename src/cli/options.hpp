@@ -132,7 +132,8 @@ inline void add_options(CLI::App& app, Options& o) {
   o.decompose_cmd->add_option("--auto", o.auto_k, "automatic decomposition into K cylinders")->check(CLI::Range(1, 1000));
   o.decompose_cmd->add_option("--labels", o.decompose_labels_in, "check an existing labels file instead");
   o.decompose_cmd->add_option("-o,--output", o.decompose_out,
-                        "labels file to write; LABELS.svg and LABELS.ply beside it show the regions");
+                               "write NAME.labels (editable) and NAME.labels.svg, NAME.labels.ply (the regions); "
+                               "never over an input. Without -o nothing is written");
 
   o.param_cmd = app.add_subcommand("param", "Parameterize the cylinders; write param.obj, param.svg and report.json");
   o.param_cmd->add_option("MESH", o.param_mesh, "mesh file")->required();
