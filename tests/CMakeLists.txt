@@ -27,6 +27,7 @@ add_executable(zipit_tests
   test_fabrication.cpp
   test_cli_make.cpp
   test_cli_catalogue.cpp
+  test_cli_signals.cpp
   test_threads.cpp
   test_pipeline.cpp
   test_allocator.cpp

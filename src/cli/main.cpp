@@ -14,8 +14,10 @@
 #include <nlohmann/json.hpp>
 
 #include "decompose_outputs.hpp"
+#include "interrupt.hpp"
 #include "options.hpp"
 #include "report.hpp"
+#include "staged_output.hpp"
 #include "zipit/mesh/detail/stats.hpp"
 #include "zipit/zipit.hpp"
 
@@ -24,6 +26,8 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
+
+using zipit::cli::StagedOutputDir;
 
 json describe(const zipit::BuiltMesh& built) {
   const zipit::TopologySummary t = zipit::topology_summary(built.mesh);
@@ -129,87 +133,6 @@ int run_shape(const std::string& name, int resolution, bool closed, const std::s
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
-
-// An output folder filled all at once: files go into a hidden sibling folder first and are moved
-// into place by commit(). Until then (and when anything fails) the target is left as it was:
-// a new folder appears complete or not at all; in an existing one only the files written are
-// replaced. Folders created on the way to it are removed again if nothing was committed.
-class StagedOutputDir {
-public:
-  explicit StagedOutputDir(const fs::path& dir) {
-    try {
-      open(dir);
-    } catch (...) {
-      std::error_code ec;
-      if (!created_parent_.empty()) fs::remove_all(created_parent_, ec);
-      throw;
-    }
-  }
-  StagedOutputDir(const StagedOutputDir&) = delete;
-  StagedOutputDir& operator=(const StagedOutputDir&) = delete;
-  ~StagedOutputDir() {
-    std::error_code ec;
-    if (!staging_.empty()) fs::remove_all(staging_, ec);
-    if (!committed_ && !created_parent_.empty()) fs::remove_all(created_parent_, ec);
-  }
-
-  /// Where to write file `name` before commit().
-  fs::path file(const std::string& name) {
-    names_.push_back(name);
-    return staging_ / name;
-  }
-
-  /// Moves the written files into the target folder.
-  void commit() {
-    std::error_code ec;
-    if (!fs::exists(target_, ec)) {
-      fs::rename(staging_, target_, ec);
-      if (ec) fail("cannot create output folder '" + target_.string() + "': " + ec.message());
-    } else {
-      for (const std::string& name : names_) {
-        fs::rename(staging_ / name, target_ / name, ec);
-        if (ec) fail("cannot write '" + (target_ / name).string() + "': " + ec.message());
-      }
-      fs::remove_all(staging_, ec);
-    }
-    staging_.clear();
-    committed_ = true;
-  }
-
-private:
-  [[noreturn]] static void fail(const std::string& message) { throw zipit::Error(message); }
-
-  void open(const fs::path& dir) {
-    target_ = fs::absolute(dir).lexically_normal();
-    if (!target_.has_filename()) target_ = target_.parent_path(); // "out/" -> "out"
-    std::error_code ec;
-    const fs::file_status st = fs::status(target_, ec);
-    if (fs::exists(st) && !fs::is_directory(st)) {
-      fail("output folder '" + dir.string() + "' exists and is not a folder; choose another --out");
-    }
-    // Create missing parent folders, remembering the topmost one made so it can go again.
-    for (fs::path p = target_.parent_path(); !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
-      created_parent_ = p;
-      if (p == p.parent_path()) break;
-    }
-    if (!created_parent_.empty()) {
-      fs::create_directories(target_.parent_path(), ec);
-      if (ec) fail("cannot create folder '" + target_.parent_path().string() + "': " + ec.message());
-    }
-    staging_ = target_.parent_path() / ("." + target_.filename().string() + ".tmp-" + std::to_string(getpid()));
-    fs::remove_all(staging_, ec);
-    if (!fs::create_directory(staging_, ec) || ec) {
-      const fs::path failed = staging_;
-      staging_.clear();
-      fail("cannot write into '" + failed.parent_path().string() + "': " +
-           (ec ? ec.message() : std::string("cannot create a folder there")));
-    }
-  }
-
-  fs::path target_, staging_, created_parent_;
-  std::vector<std::string> names_;
-  bool committed_ = false;
-};
 
 void write_json_file(const fs::path& path, const json& value) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
@@ -447,6 +370,7 @@ int run_make(const zipit::cli::MakeArgs& a) {
 } // namespace
 
 int main(int argc, char** argv) {
+  zipit::cli::watch_interrupts(); // first: before any thread exists
   zipit::keep_freed_memory();
   CLI::App app{"zipit: cut plans for a single ribbon that zips up into your shape"};
 
