@@ -63,7 +63,7 @@ zipit_module(plan DEPENDS zipit::unfold zipit::decompose SOURCES
   src/plan/zipper_metrics.cpp)
 
 # zipit::zipit: the whole method behind one call (pipeline.hpp), and every stage with it.
-add_library(zipit src/pipeline/pipeline.cpp)
+add_library(zipit src/pipeline/pipeline.cpp src/pipeline/budget.cpp src/pipeline/finite_output.cpp)
 add_library(zipit::zipit ALIAS zipit)
 target_compile_features(zipit PUBLIC cxx_std_17)
 set_target_properties(zipit PROPERTIES CXX_EXTENSIONS OFF POSITION_INDEPENDENT_CODE ON

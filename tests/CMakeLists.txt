@@ -30,6 +30,7 @@ add_executable(zipit_tests
   test_cli_signals.cpp
   test_threads.cpp
   test_pipeline.cpp
+  test_budget.cpp
   test_allocator.cpp
   test_openmp_inline.cpp
 )

@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include <cctype>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -116,6 +117,7 @@ struct Case {
   std::string input;  // what is wrong, as a user would say it
   std::string args;   // `zipit make` arguments before --out
   std::string phrase; // what stderr must contain
+  bool budget = false; // a refusal of bounded work: it must come within 2 s
 };
 
 } // namespace
@@ -246,14 +248,35 @@ TEST_CASE("cli make: every entry of the bad-input catalogue exits with 2, one li
       {"--stop-after ribbon (not a stage one can stop after)", t + " --stop-after ribbon", "ribbon"},
       {"--size 0", t + " --size 0", "--size"},
       {"--up that is not an axis", t + " --up w", "--up 'w' is not an axis"},
+      // -- ranges and the work budget (limits in include/zipit/pipeline/budget.hpp)
+      {"--size 1e308", t + " --size 1e308", "--size: must be a size in mm between 1 and 100000 (got 1e+308)", true},
+      {"--size 1e-300", t + " --size 1e-300", "--size: must be a size in mm between 1 and 100000", true},
+      {"--size 1e-9", t + " --size 1e-9", "--size: must be a size in mm between 1 and 100000", true},
+      {"--size 1 (the default ribbon 0.0001 mm wide)", t + " --size 1",
+       "the default ribbon is 0.000105072 mm wide, narrower than the 3 mm that can be cut (limits.min_width_mm); give a size of at least 170 mm",
+       true},
+      {"--size 100 (the default ribbon 1 mm wide)", t + " --size 100", "give a size of at least 170 mm", true},
+      {"--width 1e-6", t + " --width 1e-6", "--width: must be 0 (pick one) or between 3 mm", true},
+      {"--width 0.5", t + " --width 0.5", "--width: must be 0 (pick one) or between 3 mm", true},
+      {"--size 5000 --width 3 (12 million samples)", t + " --size 5000 --width 3",
+       "more than the 1000000 zipit works through in reasonable time (limits.max_samples); give a width of at least 11 mm", true},
+      {"--windings 1e9,1,1", t + " --windings 1e9,1,1", "--windings: cylinder 0: 1e+09 windings make about", true},
+      {"--windings 100,1,1 (a ribbon 2.3 mm wide)", t + " --windings 100,1,1",
+       "narrower than the 3 mm that can be cut (limits.min_width_mm); give it at most 77 windings", true},
+      {"--windings 1e-9,1,1", t + " --windings 1e-9,1,1", "hardly wind", true},
+      {"--bed 1e300x1e300", t + " --bed 1e300x1e300", "--bed: must be a bed width in mm between 0 and 100000", true},
+      {"--auto 100 on the T's 4200 faces", mesh + " --auto 100", "--auto: 100 cylinders are more than this mesh of 4200 faces can be split into: at most 42", true},
   };
 
   std::string table = "| input | zipit says (stderr) | exit |\n|---|---|---|\n";
   for (const Case& c : cases) {
     INFO(c.input << ": zipit make " << c.args);
     const fs::path out = d / "nested" / "out";
+    const auto start = std::chrono::steady_clock::now();
     const test::Run run = test::zipit_cli("make " + c.args + " --quiet --out " + quoted(out), dir);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     test::check_one_line_error(run, c.phrase);
+    if (c.budget) CHECK(seconds < 2);
     CHECK_FALSE(fs::exists(d / "nested")); // not even the parent folder it would have made
     fs::remove_all(d / "nested");           // so one failure does not spill into the next case
     std::string said = run.err.substr(0, run.err.find('\n'));
@@ -264,6 +287,26 @@ TEST_CASE("cli make: every entry of the bad-input catalogue exits with 2, one li
     table += "| " + c.input + " | " + said + " | " + std::to_string(run.exit_code) + " |\n";
   }
   if (const char* path = std::getenv("ZIPIT_CATALOGUE_TABLE")) std::ofstream(path) << table;
+}
+
+// The issue's large case: `--auto 1000` on a 52,000-face mesh (CGAL's armadillo) is refused by
+// the bound the mesh sets, within 2 s, by make, param and decompose alike.
+TEST_CASE("cli: --auto above the mesh's bound is refused within 2 s", "[cli][catalogue]") {
+  const fs::path armadillo = test::cgal_mesh("armadillo");
+  if (armadillo.empty()) {
+    WARN("skipped: armadillo.off not cached (scripts/fetch-test-data.sh)");
+    return;
+  }
+  test::ScratchDir dir;
+  for (const std::string command : {"make", "param", "decompose"}) {
+    INFO(command);
+    const auto start = std::chrono::steady_clock::now();
+    const std::string out = command == "decompose" ? "" : " --quiet --out " + quoted(dir / "nested" / "out");
+    const test::Run run = test::zipit_cli(command + " " + quoted(armadillo) + " --auto 1000" + out, dir);
+    CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < 2);
+    test::check_one_line_error(run, "--auto: 1000 cylinders are more than this mesh of 52000 faces can be split into: at most 64");
+    CHECK_FALSE(fs::exists(dir / "nested"));
+  }
 }
 
 // The other half of the reader rows: what other tools write and zipit once refused or misread

@@ -84,6 +84,7 @@ int run_decompose(const std::string& mesh_path, int k, const std::string& labels
   std::vector<int> labels;
   zipit::Decomposition d;
   if (k > 0) {
+    zipit::check_auto_k(mesh, k, zipit::WorkLimits{});
     zipit::AutoDecomposition a = zipit::auto_decompose(mesh, k);
     labels = std::move(a.labels);
     d = std::move(a.decomposition);
@@ -163,6 +164,7 @@ int run_param(const std::string& mesh_path, int k, const std::string& labels_pat
   const auto start_decomposition = std::chrono::steady_clock::now();
   zipit::Decomposition d;
   if (k > 0) {
+    zipit::check_auto_k(mesh, k, zipit::WorkLimits{});
     d = zipit::auto_decompose(mesh, k).decomposition;
   } else {
     d = zipit::decompose(mesh, zipit::read_labels(labels_path, mesh.number_of_faces()));

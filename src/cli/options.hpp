@@ -123,8 +123,9 @@ inline void add_options(CLI::App& app, Options& o) {
   o.shape_cmd = app.add_subcommand("shape", "Write one of zipit's procedural test shapes");
   o.shape_cmd->add_option("NAME", o.shape_name, "tube, capsule, torus or t")->required();
   o.shape_cmd->add_option("-o,--output", o.shape_out, "output mesh (.off or .obj)")->required();
-  o.shape_cmd->add_option("--resolution", o.resolution, "segments around (tube, capsule, torus) or cells across an arm (t)")
-      ->check(CLI::Range(2, 4096));
+  // 256 keeps every shape under about 3 million faces (the T has about 42 resolution^2).
+  o.shape_cmd->add_option("--resolution", o.resolution, "segments around (tube, capsule, torus) or cells across an arm (t), 2 to 256")
+      ->check(CLI::Range(2, 256));
   o.shape_cmd->add_flag("--closed", o.closed, "t shape: close the arm ends");
 
   o.decompose_cmd = app.add_subcommand("decompose", "Split a mesh into cylinders; write an editable labels file and pictures");

@@ -10,6 +10,7 @@
 #include "zipit/mesh/detail/stats.hpp"
 #include "zipit/param/cylinder_atlas_from_param.hpp"
 #include "zipit/mesh/error.hpp"
+#include "zipit/pipeline/detail/finite_output.hpp"
 
 namespace zipit {
 
@@ -25,15 +26,39 @@ const char* stage_name(PipelineStage stage) {
   return "?";
 }
 
-void PipelineOptions::validate() const {
-  if (!(size_mm > 0) || !std::isfinite(size_mm)) {
-    throw OptionError("size_mm", "must be a positive number of mm (got " + detail::short_number(size_mm) + ")");
+namespace {
+
+// The largest size, width and bed side accepted (mm): far beyond any model that can be cut, and
+// small enough that nothing downstream overflows.
+constexpr double largest_mm = 1e5, smallest_size_mm = 1;
+
+void check_range(double value, const std::string& option, double lo, double hi, const std::string& what) {
+  if (!(value >= lo && value <= hi)) {
+    throw OptionError(option, "must be " + what + " between " + detail::short_number(lo) + " and " +
+                                  detail::short_number(hi) + " (got " + detail::short_number(value) + ")");
   }
-  if (!(width_mm >= 0) || !std::isfinite(width_mm)) {
-    throw OptionError("width_mm", "must be a positive number of mm, or 0 to pick one (got " +
-                                      detail::short_number(width_mm) + ")");
+}
+
+} // namespace
+
+void PipelineOptions::validate() const {
+  limits.validate();
+  check_range(size_mm, "size_mm", smallest_size_mm, largest_mm, "a size in mm");
+  if (width_mm != 0 && !(width_mm >= limits.min_width_mm && width_mm <= largest_mm)) {
+    throw OptionError("width_mm", "must be 0 (pick one) or between " + detail::short_number(limits.min_width_mm) +
+                                      " mm (limits.min_width_mm: the narrowest ribbon that can be cut) and " +
+                                      detail::short_number(largest_mm) + " mm (got " + detail::short_number(width_mm) + ")");
   }
   if (labels.empty() == (auto_k <= 0)) throw OptionError("labels", "give either labels or auto_k > 0, not both");
+  // How many windings fit is a matter of the mesh: check_windings_work() and check_ribbon_widths().
+  for (double w : spiral.windings) {
+    if (!(w >= 0) || !std::isfinite(w)) {
+      throw OptionError("spiral.windings", "must be 0 (from the width) or a positive number (got " +
+                                               detail::short_number(w) + ")");
+    }
+  }
+  check_range(unfold.bed_width, "unfold.bed_width", 0, largest_mm, "a bed width in mm");
+  check_range(unfold.bed_height, "unfold.bed_height", 0, largest_mm, "a bed height in mm");
   param.validate();
   unfold.validate();
   plan.validate();
@@ -49,15 +74,7 @@ void scale_mesh(Mesh& mesh, double factor) {
 double default_width(const Mesh& mesh, const Decomposition& d, const Parameterization& param,
                      const std::vector<int>& order) {
   const double area = CGAL::to_double(CGAL::Polygon_mesh_processing::area(mesh));
-  double width = area / 10000.0; // 10 m of zipper, in mm
-  const std::size_t n = d.cylinders.size();
-  for (std::size_t k = 0; k < n; ++k) {
-    const int c = order[k];
-    const bool fermat = n > 1 && k > 0 && k + 1 < n;
-    // At most 40% of what the cylinder could hold: keeps at least a few windings everywhere.
-    width = std::min(width, 0.4 * param.cylinders[std::size_t(c)].width / (fermat ? 2 : 1));
-  }
-  return width;
+  return std::min(area / 10000.0, widest_default_width(d, param, order)); // 10 m of zipper, in mm
 }
 
 namespace {
@@ -118,18 +135,23 @@ PipelineResult run_pipeline(const Mesh& input, const PipelineOptions& o) {
   const auto t0 = Clock::now();
   PipelineResult r;
   scale_to_size(input, o.size_mm, r);
+  if (o.labels.empty()) check_auto_k(r.mesh, o.auto_k, o.limits);
+  const WorkEstimate estimate = check_work_before_decomposition(r.mesh, o.size_mm, o.width_mm, o.limits);
 
   // Runs one stage, timed under `key`; false once the stage after which to stop has run.
   auto run = [&](PipelineStage stage, const char* key, auto&& work) {
     if (o.stage_started) o.stage_started(stage_name(stage));
     const auto t = Clock::now();
     work();
+    detail::check_finite_output(stage, r);
     r.seconds[key] = seconds_since(t);
     return stage != o.stop_after;
   };
   [&] {
     if (!run(PipelineStage::decompose, "decomposition", [&] { decompose_stage(o, r); })) return;
+    check_windings_work(r.decomposition, o.spiral, estimate.width_mm, o.limits);
     if (!run(PipelineStage::param, "param", [&] { param_stage(o, r); })) return;
+    check_ribbon_widths(r.mesh, r.decomposition, r.param, o.spiral, o.size_mm, o.width_mm, o.limits);
     if (!run(PipelineStage::spiral, "spiral", [&] { spiral_stage(o, r); })) return;
     if (!run(PipelineStage::ribbon, "ribbon", [&] { ribbon_stage(r); })) return;
     if (!run(PipelineStage::unfold, "unfold", [&] { unfold_stage(o, r); })) return;

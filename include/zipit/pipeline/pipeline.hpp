@@ -10,6 +10,7 @@
 #include "zipit/decompose/decomposition.hpp"
 #include "zipit/plan/fabrication.hpp"
 #include "zipit/param/parameterization.hpp"
+#include "zipit/pipeline/budget.hpp"
 #include "zipit/ribbon/ribbon.hpp"
 #include "zipit/ribbon/ribbon_boundary.hpp"
 #include "zipit/spiral/spiral.hpp"
@@ -33,12 +34,17 @@ struct PipelineOptions {
   ParamOptions param;
   UnfoldOptions unfold;
   PlanOptions plan;
+  /// Bounds on the work, checked before the heavy stages (budget.hpp).
+  WorkLimits limits;
   /// The last stage to run; the result's later fields stay empty (`zipit make --stop-after`).
   PipelineStage stop_after = PipelineStage::plan;
   /// Called when a stage starts, with stage_name() of it.
   std::function<void(const std::string& stage)> stage_started;
   /// Throws zipit::OptionError naming the field ("size_mm", "width_mm", "labels", "spiral.windings",
-  /// ...), after checking the nested options' own validate().
+  /// ...), after checking the nested options' own validate(). Ranges: size_mm 1 to 100000,
+  /// width_mm 0 or limits.min_width_mm to 100000, windings 0 (from the
+  /// width) or positive, bed sides up to 100000 mm; run_pipeline() checks the
+  /// work the mesh makes of them (budget.hpp) before each heavy stage.
   void validate() const;
 };
 
@@ -59,7 +65,7 @@ struct PipelineResult {
 
 /// The width that gives about the paper's zipper length (10 m for a 500 mm model): surface
 /// area / 10 m, scaled with the model's size, and narrow enough for every cylinder to hold its
-/// line (Fermat pairs: two) with room to spare.
+/// line (Fermat pairs: two) with room to spare (widest_default_width()).
 double default_width(const Mesh& mesh_mm, const Decomposition& decomposition, const Parameterization& param,
                      const std::vector<int>& order);
 
