@@ -7,11 +7,14 @@
 // Markdown table (input, what zipit said, exit code) to FILE, for the README and issue notes.
 #include <catch2/catch.hpp>
 
+#include <cctype>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -114,6 +117,7 @@ struct Case {
   std::string input;  // what is wrong, as a user would say it
   std::string args;   // `zipit make` arguments before --out
   std::string phrase; // what stderr must contain
+  bool budget = false; // a refusal of bounded work: it must come within 2 s
 };
 
 } // namespace
@@ -136,6 +140,9 @@ TEST_CASE("cli make: every entry of the bad-input catalogue exits with 2, one li
   const zipit::Mesh capsule = zipit::read_mesh(d / "capsule.off").mesh;
   const zipit::Mesh tee = zipit::read_mesh(test::project_data("t_shape.off")).mesh;
   fs::create_directories(d / "folder.off");
+  fs::create_symlink(d / "loop_b.off", d / "loop_a.off");
+  fs::create_symlink(d / "loop_a.off", d / "loop_b.off");
+  fs::create_symlink(d / "gone.off", d / "dangling.off");
 
   const std::vector<Case> cases{
       // -- the mesh file
@@ -150,13 +157,13 @@ TEST_CASE("cli make: every entry of the bad-input catalogue exits with 2, one li
       {"truncated OBJ (inside a face line)", file("trunc.obj", tetra_obj.substr(0, tetra_obj.size() - 3)) + auto2,
        "face 3 has 2 corners"},
       {"truncated OBJ (inside a vertex line)", file("trunc2.obj", before(tetra_obj, "v 0 0 1") + "v 0 0\n") + auto2,
-       "cannot parse OBJ file"},
+       "line 4: vertex 4 needs three coordinates"},
       {"truncated PLY (faces missing)", file("trunc.ply", before(tetra_ply, "3 1 2 3")) + auto2,
        "cannot parse PLY file"},
       {"truncated PLY (header cut)", file("trunc2.ply", before(tetra_ply, "element face")) + auto2,
-       "cannot parse PLY file"},
+       "has no 'end_header' line"},
       {"truncated ASCII STL", file("trunc.stl", before(tetra_stl_ascii(), "endloop\nendfacet\nendsolid")) + auto2,
-       "cannot parse STL file"},
+       "is truncated: it ends inside facet 3"},
       {"truncated binary STL", binary("trunc_binary.stl", tetra_stl_binary(4).substr(0, 84 + 2 * 50 + 20)) + auto2,
        "announces 4 triangles, so it should be 284 bytes, but it is 204 (truncated)"},
       {"binary STL announcing 2,000,000,000 triangles", binary("huge.stl", tetra_stl_binary(2000000000u)) + auto2,
@@ -174,6 +181,33 @@ TEST_CASE("cli make: every entry of the bad-input catalogue exits with 2, one li
        "refers to vertex 9, but the mesh has only 4 vertices"},
       {"negative vertex index", file("negative.off", replaced(tetra_off, "3 0 3 2", "3 0 -3 2")) + auto2,
        "refers to vertex -3"},
+      {"OFF listing more faces than its header says", file("extra.off", tetra_off + "3 0 1 2\n") + auto2,
+       "line 11: a face beyond the 4 faces the header announces"},
+      {"OFF with trailing garbage", file("junk.off", tetra_off + "garbage\n") + auto2,
+       "line 11: unexpected 'garbage' after the last of the 4 faces"},
+      {"OBJ index beyond the vertices (printed 1-based, as written)",
+       file("index.obj", replaced(tetra_obj, "f 1 4 3", "f 1 9 3")) + auto2,
+       "line 8: face 3 refers to vertex 9, but the file has only 4 vertices"},
+      {"OBJ index 0", file("zero.obj", replaced(tetra_obj, "f 1 4 3", "f 0 1 2")) + auto2, "OBJ counts vertices from 1"},
+      {"OBJ relative index reaching before the first vertex", file("back.obj", replaced(tetra_obj, "f 1 4 3", "f -5 1 2")) + auto2,
+       "refers to vertex -5 (5 back), but only 4 vertices come before it"},
+      {"OBJ statement that is not OBJ", file("what.obj", tetra_obj + "vx 1 2 3\n") + auto2, "'vx' is not an OBJ statement"},
+      {"OBJ with only line (l) elements", file("lines.obj", "v 0 0 0\nv 1 0 0\nl 1 2\n") + auto2,
+       "holds no faces, only 1 'l' elements"},
+      {"PLY without z", file("flat.ply", replaced(tetra_ply, "property float z\n", "")) + auto2,
+       "its vertices have no 'z' property"},
+      {"PLY with a negative index", file("negative.ply", replaced(tetra_ply, "3 0 3 2", "3 0 -3 2")) + auto2,
+       "face 3 refers to vertex -3;"},
+      {"UTF-16 text", binary("utf16.off", std::string("\xFF\xFEO\0F\0F\0", 8)) + auto2, "is UTF-16"},
+      {"coordinates near 1e300", file("far.off", replaced(tetra_off, "0 0 1\n", "0 0 1e300\n")) + auto2,
+       "vertex 3 has the coordinate 1e+300"},
+      {"coordinates near 1e-100",
+       file("tiny.off", "OFF\n4 4 0\n0 0 0\n1e-100 0 0\n0 1e-100 0\n0 0 1e-100\n" + tetra_off.substr(tetra_off.find("3 0 2 1"))) +
+           auto2,
+       "only 1e-100 across"},
+      {"a symbolic link loop", quoted(d / "loop_a.off") + auto2, "Too many levels of symbolic links"},
+      {"a file name too long for the system", quoted(d / (std::string(300, 'n') + ".off")) + auto2, "File name too long"},
+      {"a symbolic link to a missing file", quoted(d / "dangling.off") + auto2, "which does not exist"},
       {"non-manifold edge (three faces on one edge)", file("fin.off", strip_off(1, {"0.5 0.5 1"}, {"3 1 2 4"})) + auto2,
        "non-manifold edge (1, 2)"},
       {"non-manifold vertex (two cones touching at a vertex)",
@@ -214,14 +248,35 @@ TEST_CASE("cli make: every entry of the bad-input catalogue exits with 2, one li
       {"--stop-after ribbon (not a stage one can stop after)", t + " --stop-after ribbon", "ribbon"},
       {"--size 0", t + " --size 0", "--size"},
       {"--up that is not an axis", t + " --up w", "--up 'w' is not an axis"},
+      // -- ranges and the work budget (limits in include/zipit/pipeline/budget.hpp)
+      {"--size 1e308", t + " --size 1e308", "--size: must be a size in mm between 1 and 100000 (got 1e+308)", true},
+      {"--size 1e-300", t + " --size 1e-300", "--size: must be a size in mm between 1 and 100000", true},
+      {"--size 1e-9", t + " --size 1e-9", "--size: must be a size in mm between 1 and 100000", true},
+      {"--size 1 (the default ribbon 0.0001 mm wide)", t + " --size 1",
+       "the default ribbon is 0.000105072 mm wide, narrower than the 3 mm that can be cut (limits.min_width_mm); give a size of at least 170 mm",
+       true},
+      {"--size 100 (the default ribbon 1 mm wide)", t + " --size 100", "give a size of at least 170 mm", true},
+      {"--width 1e-6", t + " --width 1e-6", "--width: must be 0 (pick one) or between 3 mm", true},
+      {"--width 0.5", t + " --width 0.5", "--width: must be 0 (pick one) or between 3 mm", true},
+      {"--size 5000 --width 3 (12 million samples)", t + " --size 5000 --width 3",
+       "more than the 1000000 zipit works through in reasonable time (limits.max_samples); give a width of at least 11 mm", true},
+      {"--windings 1e9,1,1", t + " --windings 1e9,1,1", "--windings: cylinder 0: 1e+09 windings make about", true},
+      {"--windings 100,1,1 (a ribbon 2.3 mm wide)", t + " --windings 100,1,1",
+       "narrower than the 3 mm that can be cut (limits.min_width_mm); give it at most 77 windings", true},
+      {"--windings 1e-9,1,1", t + " --windings 1e-9,1,1", "hardly wind", true},
+      {"--bed 1e300x1e300", t + " --bed 1e300x1e300", "--bed: must be a bed width in mm between 0 and 100000", true},
+      {"--auto 100 on the T's 4200 faces", mesh + " --auto 100", "--auto: 100 cylinders are more than this mesh of 4200 faces can be split into: at most 42", true},
   };
 
   std::string table = "| input | zipit says (stderr) | exit |\n|---|---|---|\n";
   for (const Case& c : cases) {
     INFO(c.input << ": zipit make " << c.args);
     const fs::path out = d / "nested" / "out";
+    const auto start = std::chrono::steady_clock::now();
     const test::Run run = test::zipit_cli("make " + c.args + " --quiet --out " + quoted(out), dir);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     test::check_one_line_error(run, c.phrase);
+    if (c.budget) CHECK(seconds < 2);
     CHECK_FALSE(fs::exists(d / "nested")); // not even the parent folder it would have made
     fs::remove_all(d / "nested");           // so one failure does not spill into the next case
     std::string said = run.err.substr(0, run.err.find('\n'));
@@ -232,6 +287,63 @@ TEST_CASE("cli make: every entry of the bad-input catalogue exits with 2, one li
     table += "| " + c.input + " | " + said + " | " + std::to_string(run.exit_code) + " |\n";
   }
   if (const char* path = std::getenv("ZIPIT_CATALOGUE_TABLE")) std::ofstream(path) << table;
+}
+
+// The issue's large case: `--auto 1000` on a 52,000-face mesh (CGAL's armadillo) is refused by
+// the bound the mesh sets, within 2 s, by make, param and decompose alike.
+TEST_CASE("cli: --auto above the mesh's bound is refused within 2 s", "[cli][catalogue]") {
+  const fs::path armadillo = test::cgal_mesh("armadillo");
+  if (armadillo.empty()) {
+    WARN("skipped: armadillo.off not cached (scripts/fetch-test-data.sh)");
+    return;
+  }
+  test::ScratchDir dir;
+  for (const std::string command : {"make", "param", "decompose"}) {
+    INFO(command);
+    const auto start = std::chrono::steady_clock::now();
+    const std::string out = command == "decompose" ? "" : " --quiet --out " + quoted(dir / "nested" / "out");
+    const test::Run run = test::zipit_cli(command + " " + quoted(armadillo) + " --auto 1000" + out, dir);
+    CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < 2);
+    test::check_one_line_error(run, "--auto: 1000 cylinders are more than this mesh of 52000 faces can be split into: at most 64");
+    CHECK_FALSE(fs::exists(dir / "nested"));
+  }
+}
+
+// The other half of the reader rows: what other tools write and zipit once refused or misread
+// is read now, to the same tetrahedron (`zipit info`, exit 0, 4 faces).
+TEST_CASE("cli info: inputs other tools write are read", "[cli][catalogue]") {
+  test::ScratchDir dir;
+  const fs::path d = dir.path();
+  std::string upper_stl = tetra_stl_ascii();
+  for (char& c : upper_stl) c = char(std::toupper(static_cast<unsigned char>(c)));
+  std::string tabs_obj = tetra_obj;
+  for (char& c : tabs_obj) c = c == ' ' ? '\t' : c;
+  const std::string bom = "\xEF\xBB\xBF";
+  const std::vector<std::pair<std::string, std::string>> files{
+      {"tabs.obj", tabs_obj},
+      {"lines.obj", tetra_obj + "l 1 2\nl 3 4\n"},
+      {"relative.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf -4 -2 -3\nf -4 -3 -1\nf -3 -2 -1\nf -4 -1 -2\n"},
+      {"bom.off", bom + tetra_off},
+      {"bom.obj", bom + tetra_obj},
+      {"bom.stl", bom + tetra_stl_ascii()},
+      {"upper.stl", upper_stl},
+  };
+  for (const auto& [name, text] : files) {
+    INFO(name);
+    const test::Run run = test::zipit_cli("info --json " + quoted(test::write_text(d / name, text)), dir);
+    CHECK(run.exit_code == 0);
+    CHECK(run.err.empty());
+    std::ifstream out(d / "stdout.txt");
+    const std::string json((std::istreambuf_iterator<char>(out)), std::istreambuf_iterator<char>());
+    CHECK_THAT(json, Catch::Matchers::Contains("\"faces\": 4"));
+  }
+  // A labels file saved with a byte-order mark.
+  std::ifstream labels_in(test::project_data("t_shape.labels"));
+  const std::string labels((std::istreambuf_iterator<char>(labels_in)), std::istreambuf_iterator<char>());
+  const test::Run run = test::zipit_cli("decompose " + quoted(test::project_data("t_shape.off")) + " --labels " +
+                                            quoted(test::write_text(d / "bom.labels", bom + labels)),
+                                        dir);
+  CHECK(run.exit_code == 0);
 }
 
 #endif // ZIPIT_CLI_PATH

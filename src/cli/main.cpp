@@ -13,8 +13,11 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "decompose_outputs.hpp"
+#include "interrupt.hpp"
 #include "options.hpp"
 #include "report.hpp"
+#include "staged_output.hpp"
 #include "zipit/mesh/detail/stats.hpp"
 #include "zipit/zipit.hpp"
 
@@ -23,6 +26,8 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
+
+using zipit::cli::StagedOutputDir;
 
 json describe(const zipit::BuiltMesh& built) {
   const zipit::TopologySummary t = zipit::topology_summary(built.mesh);
@@ -48,34 +53,38 @@ int run_info(const std::string& mesh_path, bool as_json) {
 }
 
 // Writes the labels and the pictures of a segmentation; on failure no output is left behind.
-void write_decomposition_outputs(const fs::path& labels_path, const zipit::Mesh& mesh,
+void write_decomposition_outputs(const zipit::cli::DecompositionOutputs& files, const zipit::Mesh& mesh,
                                  const std::vector<int>& labels, const std::string& comment) {
-  fs::path svg = labels_path, ply = labels_path;
-  svg.replace_extension(".svg");
-  ply.replace_extension(".ply");
   std::vector<fs::path> written;
   try {
-    zipit::write_labels(labels_path, labels, comment);
-    written.push_back(labels_path);
-    zipit::write_segmentation_svg(svg, mesh, labels);
-    written.push_back(svg);
-    zipit::write_segmentation_ply(ply, mesh, labels);
-    written.push_back(ply);
+    zipit::write_labels(files.labels, labels, comment);
+    written.push_back(files.labels);
+    zipit::write_segmentation_svg(files.svg, mesh, labels);
+    written.push_back(files.svg);
+    zipit::write_segmentation_ply(files.ply, mesh, labels);
+    written.push_back(files.ply);
   } catch (...) {
     for (const fs::path& p : written) fs::remove(p);
     throw;
   }
-  std::cout << "wrote " << labels_path.string() << ", " << svg.string() << ", " << ply.string() << "\n";
+  std::cout << "wrote " << files.labels.string() << ", " << files.svg.string() << ", " << files.ply.string() << "\n";
 }
 
 int run_decompose(const std::string& mesh_path, int k, const std::string& labels_in,
                   const std::string& labels_out) {
   if ((k > 0) == !labels_in.empty()) throw zipit::Error("decompose: give either --auto K or --labels FILE");
+  const zipit::cli::DecompositionOutputs outputs = zipit::cli::decomposition_outputs(labels_out);
+  if (!labels_out.empty()) {
+    for (const fs::path& output : {outputs.labels, outputs.svg, outputs.ply}) {
+      zipit::cli::refuse_to_replace_inputs(output, {mesh_path, labels_in});
+    }
+  }
   const zipit::Mesh mesh = zipit::read_mesh(mesh_path).mesh;
   const auto start = std::chrono::steady_clock::now();
   std::vector<int> labels;
   zipit::Decomposition d;
   if (k > 0) {
+    zipit::check_auto_k(mesh, k, zipit::WorkLimits{});
     zipit::AutoDecomposition a = zipit::auto_decompose(mesh, k);
     labels = std::move(a.labels);
     d = std::move(a.decomposition);
@@ -92,7 +101,7 @@ int run_decompose(const std::string& mesh_path, int k, const std::string& labels
     std::cout << ", seam " << c.seam.size() << " vertices\n";
   }
   if (!labels_out.empty()) {
-    write_decomposition_outputs(labels_out, mesh, labels,
+    write_decomposition_outputs(outputs, mesh, labels,
                                 "zipit decompose " + fs::path(mesh_path).filename().string() +
                                     (k > 0 ? " --auto " + std::to_string(k) : " --labels " + labels_in));
   }
@@ -126,87 +135,6 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// An output folder filled all at once: files go into a hidden sibling folder first and are moved
-// into place by commit(). Until then (and when anything fails) the target is left as it was:
-// a new folder appears complete or not at all; in an existing one only the files written are
-// replaced. Folders created on the way to it are removed again if nothing was committed.
-class StagedOutputDir {
-public:
-  explicit StagedOutputDir(const fs::path& dir) {
-    try {
-      open(dir);
-    } catch (...) {
-      std::error_code ec;
-      if (!created_parent_.empty()) fs::remove_all(created_parent_, ec);
-      throw;
-    }
-  }
-  StagedOutputDir(const StagedOutputDir&) = delete;
-  StagedOutputDir& operator=(const StagedOutputDir&) = delete;
-  ~StagedOutputDir() {
-    std::error_code ec;
-    if (!staging_.empty()) fs::remove_all(staging_, ec);
-    if (!committed_ && !created_parent_.empty()) fs::remove_all(created_parent_, ec);
-  }
-
-  /// Where to write file `name` before commit().
-  fs::path file(const std::string& name) {
-    names_.push_back(name);
-    return staging_ / name;
-  }
-
-  /// Moves the written files into the target folder.
-  void commit() {
-    std::error_code ec;
-    if (!fs::exists(target_, ec)) {
-      fs::rename(staging_, target_, ec);
-      if (ec) fail("cannot create output folder '" + target_.string() + "': " + ec.message());
-    } else {
-      for (const std::string& name : names_) {
-        fs::rename(staging_ / name, target_ / name, ec);
-        if (ec) fail("cannot write '" + (target_ / name).string() + "': " + ec.message());
-      }
-      fs::remove_all(staging_, ec);
-    }
-    staging_.clear();
-    committed_ = true;
-  }
-
-private:
-  [[noreturn]] static void fail(const std::string& message) { throw zipit::Error(message); }
-
-  void open(const fs::path& dir) {
-    target_ = fs::absolute(dir).lexically_normal();
-    if (!target_.has_filename()) target_ = target_.parent_path(); // "out/" -> "out"
-    std::error_code ec;
-    const fs::file_status st = fs::status(target_, ec);
-    if (fs::exists(st) && !fs::is_directory(st)) {
-      fail("output folder '" + dir.string() + "' exists and is not a folder; choose another --out");
-    }
-    // Create missing parent folders, remembering the topmost one made so it can go again.
-    for (fs::path p = target_.parent_path(); !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
-      created_parent_ = p;
-      if (p == p.parent_path()) break;
-    }
-    if (!created_parent_.empty()) {
-      fs::create_directories(target_.parent_path(), ec);
-      if (ec) fail("cannot create folder '" + target_.parent_path().string() + "': " + ec.message());
-    }
-    staging_ = target_.parent_path() / ("." + target_.filename().string() + ".tmp-" + std::to_string(getpid()));
-    fs::remove_all(staging_, ec);
-    if (!fs::create_directory(staging_, ec) || ec) {
-      const fs::path failed = staging_;
-      staging_.clear();
-      fail("cannot write into '" + failed.parent_path().string() + "': " +
-           (ec ? ec.message() : std::string("cannot create a folder there")));
-    }
-  }
-
-  fs::path target_, staging_, created_parent_;
-  std::vector<std::string> names_;
-  bool committed_ = false;
-};
-
 void write_json_file(const fs::path& path, const json& value) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (!out) throw zipit::Error("cannot write '" + path.string() + "'");
@@ -236,6 +164,7 @@ int run_param(const std::string& mesh_path, int k, const std::string& labels_pat
   const auto start_decomposition = std::chrono::steady_clock::now();
   zipit::Decomposition d;
   if (k > 0) {
+    zipit::check_auto_k(mesh, k, zipit::WorkLimits{});
     d = zipit::auto_decompose(mesh, k).decomposition;
   } else {
     d = zipit::decompose(mesh, zipit::read_labels(labels_path, mesh.number_of_faces()));
@@ -443,6 +372,7 @@ int run_make(const zipit::cli::MakeArgs& a) {
 } // namespace
 
 int main(int argc, char** argv) {
+  zipit::cli::watch_interrupts(); // first: before any thread exists
   zipit::keep_freed_memory();
   CLI::App app{"zipit: cut plans for a single ribbon that zips up into your shape"};
 

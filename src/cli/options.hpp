@@ -123,8 +123,9 @@ inline void add_options(CLI::App& app, Options& o) {
   o.shape_cmd = app.add_subcommand("shape", "Write one of zipit's procedural test shapes");
   o.shape_cmd->add_option("NAME", o.shape_name, "tube, capsule, torus or t")->required();
   o.shape_cmd->add_option("-o,--output", o.shape_out, "output mesh (.off or .obj)")->required();
-  o.shape_cmd->add_option("--resolution", o.resolution, "segments around (tube, capsule, torus) or cells across an arm (t)")
-      ->check(CLI::Range(2, 4096));
+  // 256 keeps every shape under about 3 million faces (the T has about 42 resolution^2).
+  o.shape_cmd->add_option("--resolution", o.resolution, "segments around (tube, capsule, torus) or cells across an arm (t), 2 to 256")
+      ->check(CLI::Range(2, 256));
   o.shape_cmd->add_flag("--closed", o.closed, "t shape: close the arm ends");
 
   o.decompose_cmd = app.add_subcommand("decompose", "Split a mesh into cylinders; write an editable labels file and pictures");
@@ -132,7 +133,8 @@ inline void add_options(CLI::App& app, Options& o) {
   o.decompose_cmd->add_option("--auto", o.auto_k, "automatic decomposition into K cylinders")->check(CLI::Range(1, 1000));
   o.decompose_cmd->add_option("--labels", o.decompose_labels_in, "check an existing labels file instead");
   o.decompose_cmd->add_option("-o,--output", o.decompose_out,
-                        "labels file to write; LABELS.svg and LABELS.ply beside it show the regions");
+                               "write NAME.labels (editable) and NAME.labels.svg, NAME.labels.ply (the regions); "
+                               "never over an input. Without -o nothing is written");
 
   o.param_cmd = app.add_subcommand("param", "Parameterize the cylinders; write param.obj, param.svg and report.json");
   o.param_cmd->add_option("MESH", o.param_mesh, "mesh file")->required();
