@@ -190,7 +190,6 @@ TEST_CASE("pipeline: a non-finite number a stage produced is an internal error n
   } catch (const std::logic_error& e) {
     CHECK(std::string(e.what()) == "spiral: curve point 2 is not finite");
   }
-  r.layout.pieces.resize(1);
-  r.layout.pieces[0].positions.push_back({0, INFINITY});
+  r.layout.pieces.push_back(FlatPiece({{0, 0}, {1, 0}, {0, INFINITY}}, {Vertex(0), Vertex(1), Vertex(2)}, {{0, 1, 2}}, {Face(0)}));
   REQUIRE_THROWS_WITH(detail::check_finite_output(PipelineStage::unfold, r), "unfold: a flat position of piece 0 is not finite");
 }

@@ -31,15 +31,17 @@ void check_spiral(const Spiral& spiral) {
 }
 
 void check_ribbon(const Ribbon& ribbon) {
-  for (std::size_t i = 0; i < ribbon.vertices.size(); ++i) {
-    if (!ribbon.vertices[i].position.allFinite()) not_finite(PipelineStage::ribbon, "ribbon vertex " + std::to_string(i));
+  for (Vertex v : ribbon.mesh().vertices()) {
+    if (!ribbon.position(v).allFinite()) not_finite(PipelineStage::ribbon, "ribbon vertex " + std::to_string(v.idx()));
   }
 }
 
 void check_layout(const Layout& layout) {
   for (std::size_t p = 0; p < layout.pieces.size(); ++p) {
-    for (const Eigen::Vector2d& x : layout.pieces[p].positions) {
-      if (!x.allFinite()) not_finite(PipelineStage::unfold, "a flat position of piece " + std::to_string(p));
+    for (Vertex v : layout.pieces[p].mesh().vertices()) {
+      if (!layout.pieces[p].position(v).allFinite()) {
+        not_finite(PipelineStage::unfold, "a flat position of piece " + std::to_string(p));
+      }
     }
   }
 }
