@@ -21,5 +21,29 @@ built=$(date +%s)
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:suppressions=$root/tests/sanitizers.supp
 export ZIPIT_DATA_DIR="${ZIPIT_DATA_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/zipit/cgal-meshes}"
-"$build/tests/zipit_tests" "~[slow]"
+# Two shards side by side (CI has two cores and the sanitized tests are single-threaded): the
+# test names, alternately, go to two files that Catch2 reads with -f (a comma in a name must be
+# escaped there, or Catch2 splits the name into two specs).
+"$build/tests/zipit_tests" --list-test-names-only "~[slow]" | sed -e '/^$/d' -e 's/,/\\,/g' > "$build/tests.all"
+awk 'NR % 2 == 1' "$build/tests.all" > "$build/tests.shard0"
+awk 'NR % 2 == 0' "$build/tests.all" > "$build/tests.shard1"
+listed=0
+for shard in 0 1; do  # every name must match in its shard, or a test would silently not run
+  listed=$(( listed + $("$build/tests/zipit_tests" -f "$build/tests.shard$shard" --list-test-names-only | sed '/^$/d' | wc -l) ))
+done
+[ "$listed" = "$(wc -l < "$build/tests.all")" ] || { echo "sanitizers: the shards list $listed tests, not $(wc -l < "$build/tests.all")"; exit 1; }
+pids=()
+for shard in 0 1; do
+  "$build/tests/zipit_tests" -f "$build/tests.shard$shard" > "$build/tests.shard$shard.log" 2>&1 &
+  pids+=($!)
+done
+failed=0
+for shard in 0 1; do
+  if ! wait "${pids[$shard]}"; then
+    cat "$build/tests.shard$shard.log"; echo "sanitizers: shard $shard FAILED"; failed=1
+  else
+    tail -3 "$build/tests.shard$shard.log"
+  fi
+done
+[ "$failed" = 0 ] || exit 1
 echo "sanitizers: build $((built - start)) s, tests $(( $(date +%s) - built )) s"
