@@ -60,7 +60,24 @@ zipit_module(unfold DEPENDS zipit::ribbon SOURCES
 # plan's pictures share the decomposition's colours and SVG text helpers.
 zipit_module(plan DEPENDS zipit::unfold zipit::decompose SOURCES
   src/plan/param_view.cpp src/plan/cut_plan.cpp src/plan/preview.cpp src/plan/fabrication.cpp
-  src/plan/zipper_metrics.cpp)
+  src/plan/zipper_metrics.cpp src/plan/sewing_guide.cpp src/plan/tape_strip.cpp)
+
+# plans.pdf (zipit::pdf) needs cairo; without it zipit builds, and `make` writes no PDF.
+option(ZIPIT_WITH_PDF "Build zipit::pdf (plans.pdf) when cairo is found" ON)
+find_package(PkgConfig QUIET)
+if(ZIPIT_WITH_PDF AND PkgConfig_FOUND)
+  pkg_check_modules(ZIPIT_CAIRO QUIET cairo)
+endif()
+if(ZIPIT_CAIRO_FOUND)
+  message(STATUS "zipit: cairo ${ZIPIT_CAIRO_VERSION} found, building zipit::pdf")
+  zipit_module(pdf DEPENDS zipit::plan SOURCES
+    src/pdf/plan_pdf.cpp)
+  # Plain library paths, not an imported target, so the installed package needs no pkg-config.
+  target_include_directories(zipit_pdf PRIVATE ${ZIPIT_CAIRO_INCLUDE_DIRS})
+  target_link_libraries(zipit_pdf PRIVATE ${ZIPIT_CAIRO_LINK_LIBRARIES})
+else()
+  message(STATUS "zipit: cairo not found (Debian libcairo2-dev): no zipit::pdf, `make` writes no plans.pdf")
+endif()
 
 # zipit::zipit: the whole method behind one call (pipeline.hpp), and every stage with it.
 add_library(zipit src/pipeline/pipeline.cpp src/pipeline/budget.cpp src/pipeline/finite_output.cpp)

@@ -14,6 +14,9 @@ packages=(
   libsuitesparse-dev # optional CHOLMOD solver (faster sparse Cholesky)
   libopenblas0-serial # single-threaded optimized BLAS for CHOLMOD supernodal factorization
   python3-ezdxf      # tests read the DXF cut plans back with an independent DXF library
+  libcairo2-dev      # plans.pdf (zipit::pdf; optional: without it zipit builds and writes no PDF)
+  fonts-dejavu-core  # the font plans.pdf's text is set in (cairo finds it through fontconfig)
+  poppler-utils      # tests read plans.pdf back (pdfinfo, pdftoppm)
 )
 if [[ "${ZIPIT_WITH_FUZZ:-0}" == 1 ]]; then packages+=(clang libclang-rt-dev); fi
 

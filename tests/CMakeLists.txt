@@ -33,10 +33,17 @@ add_executable(zipit_tests
   test_budget.cpp
   test_allocator.cpp
   test_openmp_inline.cpp
+  test_sewing_guide.cpp
+  test_tape_strip.cpp
+  test_cli_outputs.cpp
 )
 target_link_libraries(zipit_tests PRIVATE zipit::zipit zipit_openmp_hook Catch2::Catch2)
 target_compile_definitions(zipit_tests PRIVATE ZIPIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 zipit_target_warnings(zipit_tests)
+if(TARGET zipit_pdf) # plans.pdf read back with poppler (pdfinfo, pdftoppm)
+  target_sources(zipit_tests PRIVATE test_plan_pdf.cpp)
+  target_link_libraries(zipit_tests PRIVATE zipit::pdf)
+endif()
 if(TARGET zipit_cli)
   target_compile_definitions(zipit_tests PRIVATE ZIPIT_CLI_PATH="$<TARGET_FILE:zipit_cli>")
   add_dependencies(zipit_tests zipit_cli)

@@ -378,7 +378,9 @@ void check_files() {
   const std::vector<std::string> svgs = sheet_files(r.out, "svg"), dxfs = sheet_files(r.out, "dxf");
   REQUIRE(int(svgs.size()) == sheets);
   REQUIRE(int(dxfs.size()) == sheets);
-  std::set<std::string> expected{"ribbon.obj", "flat.obj", "preview.svg", "spiral.svg", "spiral.obj", "report.json"};
+  std::set<std::string> expected{"ribbon.obj", "flat.obj", "preview.svg", "spiral.svg", "spiral.obj", "report.json",
+                                 "sewing.svg", "tape.svg", ".zipit-manifest"};
+  if (!r.report["pdf"].is_null()) expected.insert("plans.pdf");
   for (int k = 1; k <= sheets; ++k) {
     CHECK(svgs[std::size_t(k - 1)] == sheet_name(k, "svg"));
     CHECK(dxfs[std::size_t(k - 1)] == sheet_name(k, "dxf"));
@@ -838,7 +840,9 @@ TEST_CASE("cli make: a torus (genus 1) opened by its labels file gives every out
   CHECK(report["input"]["genus"] == 1);
   const int sheets = report["unfold"]["sheets"].get<int>();
   CHECK(sheets >= 1);
-  std::set<std::string> expected{"ribbon.obj", "flat.obj", "preview.svg", "spiral.svg", "spiral.obj", "report.json"};
+  std::set<std::string> expected{"ribbon.obj", "flat.obj", "preview.svg", "spiral.svg", "spiral.obj", "report.json",
+                                 "sewing.svg", "tape.svg", ".zipit-manifest"};
+  if (!report["pdf"].is_null()) expected.insert("plans.pdf");
   for (int k = 1; k <= sheets; ++k) {
     const std::string n = (k < 10 ? "0" : "") + std::to_string(k);
     expected.insert("sheet-" + n + ".svg");
@@ -879,7 +883,7 @@ TEST_CASE("cli make: two runs give byte-identical files", "[cli][make]") {
 
 TEST_CASE("cli make: --stop-after spiral writes the curve of a full run and its report only", "[cli][make]") {
   const MakeRun& r = good_run("--stop-after spiral");
-  CHECK(entries(r.out) == std::set<std::string>{"spiral.obj", "spiral.svg", "report.json"});
+  CHECK(entries(r.out) == std::set<std::string>{"spiral.obj", "spiral.svg", "report.json", ".zipit-manifest"});
   CHECK(sheet_files(r.out, "svg").empty());
   CHECK(sheet_files(r.out, "dxf").empty());
   for (const char* section : {"input", "decomposition", "param", "spiral", "seconds"}) {

@@ -93,15 +93,19 @@ TEST_CASE("cli param: writes param.obj, param.svg and a report with every sectio
   }
 }
 
-TEST_CASE("cli param: an existing folder keeps its other files", "[cli][param]") {
+TEST_CASE("cli param: with --force an existing folder keeps the files zipit did not write", "[cli][param]") {
   test::ScratchDir dir;
   const std::string mesh = write_t(dir);
   fs::create_directories(dir / "out");
   test::write_text(dir / "out" / "keep.txt", "mine\n");
   test::write_text(dir / "out" / "report.json", "old\n");
-  const Run run = zipit_cli("param " + mesh + " --labels " + (dir / "t.labels").string() + " --quiet --out " +
-                                (dir / "out").string(),
-                            dir);
+  const std::string args = "param " + mesh + " --labels " + (dir / "t.labels").string() + " --quiet --out " +
+                           (dir / "out").string();
+  const Run refused = zipit_cli(args, dir);
+  CHECK(refused.exit_code == 2);
+  CHECK_THAT(refused.err, Catch::Matchers::Contains("keep.txt"));
+  CHECK(test::read_text(dir / "out" / "report.json") == "old\n");
+  const Run run = zipit_cli(args + " --force", dir);
   REQUIRE(run.exit_code == 0);
   CHECK(fs::exists(dir / "out" / "keep.txt"));
   CHECK_NOTHROW(read_json(dir / "out" / "report.json")); // replaced

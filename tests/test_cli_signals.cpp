@@ -76,7 +76,8 @@ TEST_CASE("cli make: SIGINT and SIGTERM remove the staging folder and exit 130 /
   test::ScratchDir dir;
   const fs::path mesh = dir / "t40.off";
   REQUIRE(test::zipit_cli("shape t --resolution 40 -o " + test::quoted(mesh), dir).exit_code == 0);
-  const std::vector<std::string> make{"make", mesh.string(), "--labels", (dir / "t40.labels").string(), "--quiet", "--out"};
+  // --force: the folder below holds a file zipit did not write.
+  const std::vector<std::string> make{"make", mesh.string(), "--labels", (dir / "t40.labels").string(), "--quiet", "--force", "--out"};
   SECTION("a new folder under new parents: nothing of either remains") {
     std::vector<std::string> args = make;
     args.push_back((dir / "nested" / "deeper" / "out").string());

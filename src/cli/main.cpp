@@ -15,6 +15,7 @@
 
 #include "decompose_outputs.hpp"
 #include "interrupt.hpp"
+#include "maker_outputs.hpp"
 #include "options.hpp"
 #include "report.hpp"
 #include "staged_output.hpp"
@@ -144,7 +145,7 @@ void write_json_file(const fs::path& path, const json& value) {
 }
 
 int run_param(const std::string& mesh_path, int k, const std::string& labels_path,
-              const std::string& solver, const std::string& out_dir, bool quiet) {
+              const std::string& solver, const std::string& out_dir, bool quiet, bool force) {
   if ((k > 0) == !labels_path.empty()) throw zipit::Error("param: give either --auto K or --labels FILE");
   if (out_dir.empty()) throw zipit::Error("param: --out needs a folder name");
   zipit::ParamOptions options;
@@ -196,7 +197,7 @@ int run_param(const std::string& mesh_path, int k, const std::string& labels_pat
               {"param", zipit::cli::param_report(param)}};
   report["input"]["file"] = fs::path(mesh_path).filename().string();
 
-  StagedOutputDir out(out_dir);
+  StagedOutputDir out(out_dir, force);
   const zipit::CylinderAtlas atlas = zipit::cylinder_atlas_from_param(mesh, d, param);
   zipit::write_param_obj(out.file("param.obj"), atlas);
   zipit::write_param_svg(out.file("param.svg"), atlas);
@@ -334,6 +335,7 @@ int run_make(const zipit::cli::MakeArgs& a) {
   if (a.out.empty()) throw zipit::Error("make: --out needs a folder name");
   zipit::PipelineOptions o = pipeline_options(a);
   zipit::cli::parse_up(a.up); // a bad --up fails now, not after the pipeline
+  zipit::cli::check_paper(a.paper);
   const auto start = std::chrono::steady_clock::now();
   const zipit::Mesh mesh = zipit::read_mesh(a.mesh).mesh;
   const double seconds_read = seconds_since(start);
@@ -344,7 +346,7 @@ int run_make(const zipit::cli::MakeArgs& a) {
   if (progress) show_progress(o);
   // The output folder is opened (and its staging folder made) before the work, so a folder
   // that cannot be written fails in a second, not after the whole pipeline.
-  StagedOutputDir out(a.out);
+  StagedOutputDir out(a.out, a.force);
   zipit::PipelineResult run;
   try {
     run = zipit::run_pipeline(mesh, o);
@@ -358,11 +360,18 @@ int run_make(const zipit::cli::MakeArgs& a) {
   json report = make_report(a, mesh, run, whole_run);
   std::vector<std::string> written;
   write_curve_files(out, run, written);
-  if (whole_run) write_plan_files(out, a, run, written);
+  if (whole_run) {
+    write_plan_files(out, a, run, written);
+    report.update(zipit::cli::write_maker_files(out, a, run, written));
+  }
   json seconds{{"read", seconds_read}};
   for (const auto& [stage, secs] : run.seconds) seconds[stage] = secs;
   seconds["total"] = seconds_since(start);
   report["seconds"] = seconds;
+  std::vector<std::string> files = out.names();
+  files.push_back("report.json");
+  std::sort(files.begin(), files.end());
+  report["files"] = files; // every file of this run in --out (the manifest lists the same)
   write_json_file(out.file("report.json"), report);
   out.commit();
   if (!a.quiet) print_make_summary(a, run, whole_run, written);
@@ -392,7 +401,7 @@ int main(int argc, char** argv) {
     if (*o.shape_cmd) return run_shape(o.shape_name, o.resolution, o.closed, o.shape_out);
     if (*o.decompose_cmd) return run_decompose(o.decompose_mesh, o.auto_k, o.decompose_labels_in, o.decompose_out);
     if (*o.make_cmd) return run_make(o.make_args);
-    if (*o.param_cmd) return run_param(o.param_mesh, o.param_k, o.param_labels, o.param_solver, o.param_out, o.param_quiet);
+    if (*o.param_cmd) return run_param(o.param_mesh, o.param_k, o.param_labels, o.param_solver, o.param_out, o.param_quiet, o.param_force);
   } catch (const zipit::OptionError& e) {
     std::cerr << "zipit: " << zipit::cli::flag_for_option(e.option()) << ": " << e.problem() << "\n";
     return 2;

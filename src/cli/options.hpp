@@ -95,6 +95,8 @@ struct MakeArgs {
   std::vector<double> windings, passing;
   bool quiet = false;
   std::string heights = "parameter";
+  std::string paper;  // "", "a4" or "letter": how plans.pdf prints the sheets
+  bool force = false; // write into an --out that holds files zipit did not write
 };
 
 struct Options {
@@ -110,6 +112,7 @@ struct Options {
   std::string param_mesh, param_labels, param_solver = "newton", param_out = "zipit-out";
   int param_k = 0;
   bool param_quiet = false;
+  bool param_force = false;
   MakeArgs make_args;
 };
 
@@ -146,6 +149,7 @@ inline void add_options(CLI::App& app, Options& o) {
       ->check(CLI::IsMember({"newton", "slim"}));
   o.param_cmd->add_option("--out", o.param_out, "output folder (default zipit-out)");
   o.param_cmd->add_flag("--quiet", o.param_quiet, "no progress display and no summary");
+  o.param_cmd->add_flag("--force", o.param_force, "write into --out even if it holds files zipit did not write (they are left alone)");
 
   o.make_cmd = app.add_subcommand("make", "The whole job: cut plans (sheet-NN.svg/.dxf), ribbon.obj, flat.obj, preview.svg, report.json");
   o.make_cmd->add_option("MESH", o.make_args.mesh, "mesh file")->required();
@@ -173,6 +177,8 @@ inline void add_options(CLI::App& app, Options& o) {
       ->check(CLI::IsMember({"spiral"}));
   o.make_cmd->add_option("--out", o.make_args.out, "output folder (default zipit-out)");
   o.make_cmd->add_flag("--quiet", o.make_args.quiet, "no progress display and no summary");
+  o.make_cmd->add_option("--paper", o.make_args.paper, "plans.pdf: tile every sheet onto a4 or letter pages (default: one page per sheet, 1:1)");
+  o.make_cmd->add_flag("--force", o.make_args.force, "write into --out even if it holds files zipit did not write (they are left alone)");
 }
 
 } // namespace zipit::cli
