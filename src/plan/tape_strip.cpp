@@ -49,13 +49,14 @@ void line(PlanSheet& s, Eigen::Vector2d a, Eigen::Vector2d b) { s.marks.push_bac
 
 void add_row(PlanSheet& page, const TapeStripOptions& o, double a, double b, double x0, double y) {
   line(page, {x0, y}, {x0 + (b - a), y});
+  line(page, {x0, y - 2}, {x0, y + 2}); // where the row takes over from the one above
   page.labels.push_back({{x0 - 5, y}, 2.5, 90, std::to_string(long(std::lround(a)))});
   for (long k = long(std::ceil(a / minor - 1e-9)); double(k) * minor <= b + 1e-9; ++k) {
     const double x = x0 + double(k) * minor - a;
     line(page, {x, y}, {x, y + 2});
   }
-  for (long k = long(std::ceil(a / o.marker_spacing - 1e-9)); double(k) * o.marker_spacing <= b + 1e-9; ++k) {
-    if (k == 0) continue;
+  // Markers in (a, b]: one that ends a row is not repeated at the next row's start.
+  for (long k = long(std::floor(a / o.marker_spacing + 1e-9)) + 1; double(k) * o.marker_spacing <= b + 1e-9; ++k) {
     const double x = x0 + double(k) * o.marker_spacing - a;
     line(page, {x, y - 2}, {x, y + 6});
     page.labels.push_back({{x, y + 9}, 4, 0, std::to_string(k)});
