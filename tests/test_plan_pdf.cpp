@@ -102,8 +102,8 @@ TEST_CASE("pdf: sheets at 1:1 and extra pages, read back with poppler", "[pdf]")
   }
   // At 127 dpi a pixel is 0.2 mm: the page is the sheet at 1:1, drawn where it belongs.
   const pdf::Gray first = pdf::render(dir / "plans.pdf", 1, 127, dir);
-  REQUIRE(first.width == 3000);
-  CHECK(first.height == 2000);
+  REQUIRE(std::abs(first.width - 3000) <= 1); // poppler rounds the pixel count up
+  CHECK(std::abs(first.height - 2000) <= 1);
   CHECK(first.dark() > 1000);
   // The cut square's lower edge runs 20 mm above the sheet's bottom: dark there, white 5 mm above it.
   auto row_dark = [&](double y_mm) {
