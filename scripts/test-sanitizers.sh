@@ -19,6 +19,7 @@ cmake --build "$build" --target zipit_tests zipit_cli -j "$(nproc)"
 built=$(date +%s)
 
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
+export LSAN_OPTIONS=suppressions=$root/tests/leaks.supp:print_suppressions=0 # inherited by the zipit runs of the CLI tests
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:suppressions=$root/tests/sanitizers.supp
 export ZIPIT_DATA_DIR="${ZIPIT_DATA_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/zipit/cgal-meshes}"
 "$build/tests/zipit_tests" "~[slow]"
