@@ -100,16 +100,18 @@ std::string marker_range_text(const ZipperSpan& span) {
 
 namespace {
 
-constexpr double margin = 10, row_pitch = 8, text_mm = 3.5;
+constexpr double margin = 10, text_mm = 3.5, line_pitch = 5.5, row_padding = 2.5;
 
 std::string mm_text(double v) { return std::to_string(long(std::lround(v))); }
 
+// Marker numbers are what the maker matches; mm only where a span carries no marker.
 std::string side_text(const std::vector<ZipperSpan>& spans) {
   if (spans.empty()) return "-";
   std::string text;
   for (const ZipperSpan& s : spans) {
     if (!text.empty()) text += ", ";
-    text += marker_range_text(s) + " (" + mm_text(s.from_mm) + "-" + mm_text(s.to_mm) + " mm)";
+    text += marker_range_text(s);
+    if (s.first_marker > s.last_marker) text += " (" + mm_text(s.from_mm) + "-" + mm_text(s.to_mm) + " mm)";
   }
   return text;
 }
@@ -125,11 +127,34 @@ std::string joins_text(const SewingStep& s) {
   return text.empty() ? "-" : text;
 }
 
-// Text centred in a column, shrunk when its estimated width (about 0.8 cap heights a
-// character in the sans-serif fonts the writers use) would not fit.
-PlanText cell(const std::string& text, double x_centre, double width, double y, double height = text_mm) {
-  const double fit = width / (0.8 * std::max<std::size_t>(1, text.size()));
-  return {Eigen::Vector2d(x_centre, y), std::min(height, fit), 0, text};
+// About 0.8 cap heights a character in the sans-serif fonts the writers use.
+std::size_t characters_fitting(double width, double height) {
+  return std::max<std::size_t>(1, std::size_t(width / (0.8 * height)));
+}
+
+// The text broken after `separator`s into lines that fit `width` at `height`.
+std::vector<std::string> wrap(const std::string& text, double width, double height, const std::string& separator) {
+  const std::size_t fit = characters_fitting(width, height);
+  std::vector<std::string> lines{""};
+  std::size_t at = 0;
+  while (at <= text.size()) {
+    std::size_t next = text.find(separator, at);
+    const std::string part = text.substr(at, next == std::string::npos ? std::string::npos : next + separator.size() - at);
+    if (!lines.back().empty() && lines.back().size() + part.size() > fit + separator.size()) lines.emplace_back();
+    lines.back() += part;
+    if (next == std::string::npos) break;
+    at = next + separator.size();
+  }
+  for (std::string& l : lines) {
+    while (!l.empty() && l.back() == ' ') l.pop_back();
+  }
+  return lines;
+}
+
+// Text centred on (x, y), shrunk when it still would not fit `width`.
+PlanText centred(const std::string& text, double x, double width, double y, double height = text_mm) {
+  const double fit = width / (0.8 * double(std::max<std::size_t>(1, text.size())));
+  return {Eigen::Vector2d(x, y), std::min(height, fit), 0, text};
 }
 
 struct Column {
@@ -137,21 +162,45 @@ struct Column {
   double fraction;
 };
 constexpr Column columns[] = {{"step", 0.06}, {"piece", 0.07}, {"sheet", 0.07},
-                              {"left side: markers", 0.26}, {"right side: markers", 0.26}, {"sewn to", 0.28}};
+                              {"left side: markers", 0.25}, {"right side: markers", 0.25}, {"sewn to", 0.30}};
 
-std::vector<std::string> row_cells(std::size_t k, const SewingStep& s) {
-  return {std::to_string(k + 1), "P" + std::to_string(s.piece), std::to_string(s.sheet),
-          side_text(s.left), side_text(s.right), joins_text(s)};
+// One row of the table: each cell's lines, and its height.
+struct Row {
+  std::vector<std::vector<std::string>> cells;
+  std::size_t lines = 1;
+  double height() const { return double(lines) * line_pitch + row_padding; }
+};
+
+Row make_row(const std::vector<std::string>& texts, double width) {
+  Row row;
+  for (std::size_t c = 0; c < texts.size(); ++c) {
+    row.cells.push_back(wrap(texts[c], columns[c].fraction * width - 2, text_mm, ", "));
+    row.lines = std::max(row.lines, row.cells.back().size());
+  }
+  return row;
 }
 
-void add_row(PlanSheet& page, const std::vector<std::string>& cells, double y, double width) {
+Row step_row(std::size_t k, const SewingStep& s, double width) {
+  return make_row({std::to_string(k + 1), "P" + std::to_string(s.piece), std::to_string(s.sheet), side_text(s.left),
+                   side_text(s.right), joins_text(s)},
+                  width);
+}
+
+// Draws the row below `top`; returns the height used.
+double add_row(PlanSheet& page, const Row& row, double top, double width) {
   double x = margin;
-  for (std::size_t c = 0; c < cells.size(); ++c) {
+  for (std::size_t c = 0; c < row.cells.size(); ++c) {
     const double w = columns[c].fraction * width;
-    page.labels.push_back(cell(cells[c], x + w / 2, w - 2, y));
+    const std::vector<std::string>& lines = row.cells[c];
+    const double first = top - (row.height() - double(lines.size()) * line_pitch) / 2 - line_pitch / 2;
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      page.labels.push_back(centred(lines[i], x + w / 2, w - 2, first - double(i) * line_pitch));
+    }
     x += w;
   }
-  page.marks.push_back({{Eigen::Vector2d(margin, y - row_pitch / 2), Eigen::Vector2d(margin + width, y - row_pitch / 2)}, false});
+  const double bottom = top - row.height();
+  page.marks.push_back({{Eigen::Vector2d(margin, bottom), Eigen::Vector2d(margin + width, bottom)}, false});
+  return row.height();
 }
 
 } // namespace
@@ -164,46 +213,62 @@ std::vector<PlanSheet> sewing_guide_pages(const SewingGuide& guide, const std::s
                 detail::short_number(page_height_mm) + " mm is too small (at least 150 x 60 mm)");
   }
   const double width = page_width_mm - 2 * margin;
-  const double head = 6 * row_pitch; // title, three lines of instructions, the column titles
-  const std::size_t n = guide.steps.size();
-  const std::size_t per_page = page_height_mm > 0
-      ? std::max<std::size_t>(1, std::size_t((page_height_mm - 2 * margin - head) / row_pitch))
-      : std::max<std::size_t>(1, n);
-  const std::size_t pages = std::max<std::size_t>(1, (n + per_page - 1) / per_page);
-  const double height = page_height_mm > 0 ? page_height_mm : 2 * margin + head + double(per_page) * row_pitch;
-
   std::string start_piece = "-";
   for (const SewingStep& s : guide.steps) {
     if (s.start) start_piece = "P" + std::to_string(s.piece);
   }
-  const std::vector<std::string> intro{
-      "1. Sew the pieces in the order below, each cut Cn to the Cn engraved on the other piece, edge to edge.",
-      "2. Sew the zipper's left tape along the left side, its right tape along the right side: tape marker k meets piece marker k.",
-      "Zipper " + mm_text(guide.zipper_length) + " mm, markers every " + detail::short_number(guide.marker_spacing) +
-          " mm (1 to " + std::to_string(guide.last_marker) + "), START on " + start_piece + "."};
+  std::vector<std::string> intro;
+  for (const std::string& text :
+       {std::string("1. Sew the pieces in the order below, each cut Cn to the Cn engraved on the other piece, edge to edge."),
+        std::string("2. Sew the zipper's left tape along the left side, its right tape along the right side: "
+                    "tape marker k meets piece marker k."),
+        "Zipper " + mm_text(guide.zipper_length) + " mm, markers every " + detail::short_number(guide.marker_spacing) +
+            " mm (1 to " + std::to_string(guide.last_marker) + "), START on " + start_piece + "."}) {
+    for (const std::string& line : wrap(text, width, text_mm, " ")) intro.push_back(line);
+  }
+  std::vector<std::string> titles;
+  for (const Column& col : columns) titles.push_back(col.title);
+  const Row header = make_row(titles, width);
+  std::vector<Row> rows;
+  double total = 0;
+  for (std::size_t k = 0; k < guide.steps.size(); ++k) {
+    rows.push_back(step_row(k, guide.steps[k], width));
+    total += rows.back().height();
+  }
+  const double head = 10 + double(intro.size()) * line_pitch + 4 + header.height();
+  const double height = page_height_mm > 0 ? page_height_mm : 2 * margin + head + total;
+  if (height - 2 * margin - head < line_pitch + row_padding) {
+    throw Error("sewing guide: a page " + detail::short_number(page_height_mm) + " mm high holds no row");
+  }
 
+  // Rows onto pages, each page as full as it goes.
+  std::vector<std::vector<std::size_t>> page_rows{{}};
+  double used = 0;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    if (!page_rows.back().empty() && used + rows[k].height() > height - 2 * margin - head) {
+      page_rows.emplace_back();
+      used = 0;
+    }
+    page_rows.back().push_back(k);
+    used += rows[k].height();
+  }
   std::vector<PlanSheet> out;
-  for (std::size_t p = 0; p < pages; ++p) {
+  for (std::size_t p = 0; p < page_rows.size(); ++p) {
     PlanSheet page;
     page.width_mm = page_width_mm;
     page.height_mm = height;
-    double y = height - margin - row_pitch / 2;
+    double y = height - margin - 4;
     std::string heading = "Sewing guide: " + title;
-    if (pages > 1) heading += " (page " + std::to_string(p + 1) + " of " + std::to_string(pages) + ")";
-    page.labels.push_back(cell(heading, page_width_mm / 2, width, y, 6));
+    if (page_rows.size() > 1) heading += " (page " + std::to_string(p + 1) + " of " + std::to_string(page_rows.size()) + ")";
+    page.labels.push_back(centred(heading, page_width_mm / 2, width, y, 6));
+    y -= 6;
     for (const std::string& line : intro) {
-      y -= row_pitch;
-      page.labels.push_back(cell(line, page_width_mm / 2, width, y));
+      y -= line_pitch;
+      page.labels.push_back(centred(line, page_width_mm / 2, width, y));
     }
-    y -= row_pitch;
-    std::vector<std::string> titles;
-    for (const Column& c : columns) titles.push_back(c.title);
-    y -= row_pitch;
-    add_row(page, titles, y, width);
-    for (std::size_t k = p * per_page; k < std::min(n, (p + 1) * per_page); ++k) {
-      y -= row_pitch;
-      add_row(page, row_cells(k, guide.steps[k]), y, width);
-    }
+    y -= line_pitch / 2 + 4;
+    y -= add_row(page, header, y, width);
+    for (std::size_t k : page_rows[p]) y -= add_row(page, rows[k], y, width);
     out.push_back(std::move(page));
   }
   return out;
