@@ -56,7 +56,7 @@ zipit_module(spiral DEPENDS zipit::atlas SOURCES
 zipit_module(ribbon DEPENDS zipit::spiral SOURCES
   src/ribbon/ribbon.cpp src/ribbon/ribbon_boundary.cpp)
 zipit_module(unfold DEPENDS zipit::ribbon SOURCES
-  src/unfold/flat_piece.cpp src/unfold/piece_growth.cpp src/unfold/nesting.cpp src/unfold/unfold.cpp)
+  src/unfold/bed_fit.cpp src/unfold/flat_piece.cpp src/unfold/piece_growth.cpp src/unfold/nesting.cpp src/unfold/unfold.cpp)
 # plan's pictures share the decomposition's colours and SVG text helpers.
 zipit_module(plan DEPENDS zipit::unfold zipit::decompose SOURCES
   src/plan/param_view.cpp src/plan/cut_plan.cpp src/plan/preview.cpp src/plan/fabrication.cpp

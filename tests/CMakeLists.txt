@@ -23,6 +23,7 @@ add_executable(zipit_tests
   test_preview.cpp
   test_spiral.cpp
   test_ribbon.cpp
+  test_unfold.cpp
   test_zipper_metrics.cpp
   test_fabrication.cpp
   test_cli_make.cpp

@@ -416,7 +416,7 @@ TEST_CASE("ribbon: bad unfold options are named by their field, not by a command
       {[](UnfoldOptions& o) { o.bed_height = std::nan(""); }, "unfold.bed_height"},
       {[](UnfoldOptions& o) { o.margin = -1; }, "unfold.margin"},
       {[](UnfoldOptions& o) { o.margin = 250; }, "unfold.bed_height"}, // 400 mm less 2 x 250 mm
-      {[](UnfoldOptions& o) { o.ruling_search = -1; }, "unfold.ruling_search"},
-      {[](UnfoldOptions& o) { o.piece_height = 1.5; }, "unfold.piece_height"},
+      {[](UnfoldOptions& o) { o.roll_width = -1; }, "unfold.roll_width"},
+      {[](UnfoldOptions& o) { o.roll_width = 8; }, "unfold.roll_width"}, // 8 mm less 2 x 5 mm
   });
 }

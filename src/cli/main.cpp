@@ -235,6 +235,8 @@ zipit::PipelineOptions pipeline_options(const zipit::cli::MakeArgs& a) {
   o.spiral.heights = a.heights == "surface" ? zipit::SpiralHeights::surface : zipit::SpiralHeights::parameter;
   o.param.solver = a.solver == "slim" ? zipit::ParamSolver::slim : zipit::ParamSolver::newton;
   std::tie(o.unfold.bed_width, o.unfold.bed_height) = zipit::cli::parse_bed(a.bed);
+  o.unfold.roll_width = a.roll;
+  o.unfold.margin = a.margin;
   o.plan.seam_allowance = a.seam_allowance;
   if (a.stop_after == "spiral") o.stop_after = zipit::PipelineStage::spiral;
   return o;
@@ -270,6 +272,7 @@ json make_report(const zipit::cli::MakeArgs& a, const zipit::Mesh& mesh, const z
   if (whole_run) {
     report["ribbon"] = zipit::cli::ribbon_report(run);
     report["unfold"] = zipit::cli::unfold_report(run);
+    report["pieces"] = zipit::cli::pieces_report(run);
     report["zipper"] = zipit::cli::zipper_report(run);
   }
   return report;
@@ -316,8 +319,12 @@ void print_make_summary(const zipit::cli::MakeArgs& a, const zipit::PipelineResu
   std::cout << "  zipper    " << run.spiral.length / 1000 << " m";
   if (whole_run) {
     std::cout << ", " << run.plan.markers << " markers every " << run.plan.marker_spacing << " mm\n"
-              << "  pieces    " << run.layout.pieces.size() << " on " << run.layout.sheets << " sheets of "
-              << a.bed << " mm (" << std::lround(100 * run.layout.utilization) << "% used)\n"
+              << "  pieces    " << run.layout.pieces.size() << " (no bed gives fewer than "
+              << run.layout.pieces_unbounded_bed << ") on "
+              << (a.roll > 0 ? "a roll " + std::to_string(std::lround(a.roll)) + " mm wide, " +
+                                   std::to_string(std::lround(run.layout.roll_length)) + " mm of it"
+                             : std::to_string(run.layout.sheets) + " sheets of " + a.bed + " mm")
+              << " (" << std::lround(100 * run.layout.utilization) << "% used)\n"
               << "  distance  " << run.ribbon_metrics.hausdorff << " mm at most from the input ("
               << 100 * run.ribbon_metrics.hausdorff / run.ribbon_metrics.bbox_diagonal << "% of its diagonal), "
               << run.ribbon_metrics.mean_distance << " mm on average\n";

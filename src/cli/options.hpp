@@ -77,6 +77,8 @@ inline std::string flag_for_option(const std::string& option) {
       {"param.solver", "--solver"},
       {"unfold.bed_width", "--bed"},
       {"unfold.bed_height", "--bed"},
+      {"unfold.roll_width", "--roll"},
+      {"unfold.margin", "--margin"},
       {"plan.seam_allowance", "--seam-allowance"},
   };
   for (const auto& [name, flag] : flags) {
@@ -90,6 +92,7 @@ struct MakeArgs {
   std::string mesh, labels, solver = "newton", out = "zipit-out", bed = "600x400", stop_after;
   int auto_k = 0;
   double size = 500, width = 0, seam_allowance = 0;
+  double roll = 0, margin = 5; // --roll WIDTH (0: sheets of --bed), --margin MM
   std::string up = "z"; // the model's up axis, for the preview
   std::vector<int> order;
   std::vector<double> windings, passing;
@@ -165,7 +168,11 @@ inline void add_options(CLI::App& app, Options& o) {
   o.make_cmd->add_option("--heights", o.make_args.heights,
                          "parameter (default) or surface: what the lines are straight in besides x")
       ->check(CLI::IsMember({"parameter", "surface"}));
-  o.make_cmd->add_option("--bed", o.make_args.bed, "laser bed WIDTHxHEIGHT in mm (default 600x400)");
+  auto* make_bed = o.make_cmd->add_option("--bed", o.make_args.bed, "laser bed WIDTHxHEIGHT in mm (default 600x400)");
+  o.make_cmd->add_option("--roll", o.make_args.roll, "roll-fed cutter: a roll WIDTH mm wide, any length (instead of --bed)")
+      ->check(positive_number())
+      ->excludes(make_bed);
+  o.make_cmd->add_option("--margin", o.make_args.margin, "mm kept free at the sheet's edges and between pieces (default 5)");
   o.make_cmd->add_option("--seam-allowance", o.make_args.seam_allowance, "mm added around every outline (default 0)");
   o.make_cmd->add_option("--solver", o.make_args.solver, "newton (default) or slim")->check(CLI::IsMember({"newton", "slim"}));
   o.make_cmd->add_option("--up", o.make_args.up, "the model's up axis in preview.svg: x, y, z (default), -x, -y, -z");

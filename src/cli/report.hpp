@@ -34,4 +34,10 @@ nlohmann::json ribbon_report(const PipelineResult& run);
 nlohmann::json unfold_report(const PipelineResult& run);
 nlohmann::json zipper_report(const PipelineResult& run);
 
+/// "pieces": per flat piece (numbered from 1 like the plan's "Pn") its sheet (from 1), position
+/// (lower left of its box on the sheet, mm), size_mm, rotation (degrees from its unfolding frame),
+/// area_mm2, markers per side (arc_mm range and the zipper marker numbers in it) and neighbours
+/// (previous and next along the zipper, and all pieces it shares a cut with).
+nlohmann::json pieces_report(const PipelineResult& run);
+
 } // namespace zipit::cli

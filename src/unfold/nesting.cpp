@@ -1,6 +1,7 @@
-// Nesting on a raster of the sheets: largest pieces first, each at the lowest, then leftmost
-// free place on the first sheet where it fits, in any quarter turn that keeps it inside the
-// bed. Pieces are long curved strips, so boxes would waste most of the sheet.
+// Nesting on a raster of the sheets: the first piece (the zipper's start) first, then the
+// others in the order below, each at the lowest, then leftmost free place on the first sheet
+// where it fits, in its fitting rotation or that turned by a half or a quarter turn when it
+// stays inside the bed. Pieces are long curved strips, so boxes would waste most of the sheet.
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -24,6 +25,7 @@ struct Raster {
 
 // A piece in one quarter turn, lower-left at the origin, as the raster sees it.
 struct Shape {
+  int turn = 0; // quarter turns from the piece's fitting rotation
   std::vector<Eigen::Vector2d> pos;
   std::vector<Cell> own;  // cells the piece covers
   std::vector<Cell> keep; // the same grown by the gap: must be free
@@ -86,6 +88,7 @@ std::vector<Shape> shapes_of(const PieceDraft& piece, double W, double H, const 
   for (int turn = 0; turn < 4; ++turn) {
     const double c = std::cos(turn * pi / 2), sn = std::sin(turn * pi / 2);
     Shape sh;
+    sh.turn = turn;
     Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
     for (const auto& p : piece.positions) {
       sh.pos.emplace_back(c * p.x() - sn * p.y(), sn * p.x() + c * p.y());
@@ -138,19 +141,34 @@ const Shape* lowest_place(const std::vector<char>& occupied, const Raster& r, co
 
 } // namespace
 
-int nest_pieces(std::vector<PieceDraft>& pieces, const UnfoldOptions& options) {
-  const double W = options.bed_width - 2 * options.margin, H = options.bed_height - 2 * options.margin;
+int nest_pieces(std::vector<PieceDraft>& pieces, const UnfoldOptions& options, double& roll_length) {
+  const bool roll = options.roll_width > 0;
   const double m = options.margin;
+  const double W = (roll ? options.roll_width : options.bed_width) - 2 * m;
+  double H = roll ? W * 2 / 3 : options.bed_height - 2 * m;
   Raster r;
   r.cell_mm = std::max(0.5, std::sqrt(W * H / 60000.0));
-  r.nx = int(std::ceil(W / r.cell_mm)) + 1, r.ny = int(std::ceil(H / r.cell_mm)) + 1;
   r.gap = int(std::ceil(m / r.cell_mm));
+  if (roll) {
+    // Long enough for every piece stacked one above the other in its fitting rotation.
+    H = 0;
+    for (const PieceDraft& piece : pieces) {
+      double h = 0;
+      for (const auto& p : piece.positions) h = std::max(h, p.y());
+      H += h + m + r.cell_mm;
+    }
+  }
+  r.nx = int(std::ceil(W / r.cell_mm)) + 1, r.ny = int(std::ceil(H / r.cell_mm)) + 1;
   std::vector<std::vector<char>> sheets_occupied;
-  std::vector<int> by_area(pieces.size());
-  for (std::size_t i = 0; i < by_area.size(); ++i) by_area[i] = int(i);
-  std::stable_sort(by_area.begin(), by_area.end(),
-                   [&](int a, int b) { return pieces[std::size_t(a)].area > pieces[std::size_t(b)].area; });
-  for (int i : by_area) {
+  // The start first, so P1 and START are on sheet 1; then by area, largest first.
+  std::vector<int> order(pieces.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = int(i);
+  if (order.size() > 1) {
+    std::stable_sort(order.begin() + 1, order.end(),
+                     [&](int a, int b) { return pieces[std::size_t(a)].area > pieces[std::size_t(b)].area; });
+  }
+  double top = 0;
+  for (int i : order) {
     PieceDraft& piece = pieces[std::size_t(i)];
     const std::vector<Shape> shapes = shapes_of(piece, W, H, r);
     for (std::size_t sheet = 0;; ++sheet) {
@@ -158,14 +176,22 @@ int nest_pieces(std::vector<PieceDraft>& pieces, const UnfoldOptions& options) {
       std::vector<char>& occupied = sheets_occupied[sheet];
       int x = 0, y = 0;
       const Shape* best = lowest_place(occupied, r, shapes, x, y);
-      if (!best) continue;
+      if (!best) {
+        if (roll) throw std::logic_error("unfold: a piece found no place on the roll");
+        continue;
+      }
       for (const auto& [cx, cy] : best->own) occupied[std::size_t(y + cy) * std::size_t(r.nx) + std::size_t(x + cx)] = 1;
       piece.positions = best->pos;
-      for (auto& q : piece.positions) q += Eigen::Vector2d(m + x * r.cell_mm, m + y * r.cell_mm);
+      for (auto& q : piece.positions) {
+        q += Eigen::Vector2d(m + x * r.cell_mm, m + y * r.cell_mm);
+        top = std::max(top, q.y());
+      }
+      piece.rotation = std::fmod(piece.rotation + best->turn * pi / 2, 2 * pi);
       piece.sheet = int(sheet);
       break;
     }
   }
+  roll_length = roll ? top + m : 0;
   return int(sheets_occupied.size());
 }
 

@@ -1,11 +1,25 @@
 // Growing the flat pieces: the ribbon's triangles laid out one by one along its dual tree.
+//
+// Why the piece count is the fewest: cuts are made at rulings on the spine (the dual tree's
+// longest path), and with branches laid out before the spine goes on, a piece is the run of
+// triangles between two spine cuts. Whether a run can be one piece (no self-overlap, fits the
+// bed in some rotation) is monotone: every sub-run of a run that fits also fits, being a subset
+// of its triangles laid out the same way. For such a property, growing each piece as far as it
+// goes (greedy longest-fit) gives the fewest pieces: by induction, the greedy's k-th cut lies
+// at least as far along as the k-th cut of any valid cutting, so no cutting ends with fewer.
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <limits>
+#include <queue>
 #include <sstream>
 #include <unordered_map>
 
+#include <CGAL/convex_hull_2.h>
+
 #include "zipit/mesh/error.hpp"
 #include "zipit/ribbon/detail/disk_mesh.hpp"
+#include "zipit/unfold/bed_fit.hpp"
 #include "zipit/unfold/detail/nesting.hpp"
 
 namespace zipit::detail {
@@ -13,7 +27,7 @@ namespace zipit::detail {
 namespace {
 
 constexpr double pi = 3.14159265358979323846;
-constexpr int kAngles = 36; // bed fit is tried every 5 degrees
+constexpr int kAngles = 90; // the quick bed test tries every 2 degrees before the exact one
 
 using Corners = std::array<Eigen::Vector2d, 3>;
 
@@ -27,43 +41,28 @@ Eigen::Vector2d apex(const Eigen::Vector2d& p, const Eigen::Vector2d& q, double 
   return p + along * u + across * n;
 }
 
-// The bed test: extents of a point set in kAngles turned frames.
+// The quick bed test: extents of a point set in kAngles turned frames. A fit here is a fit;
+// no fit here still needs the exact test (bed_fit_rotation).
 struct Extents {
-  std::array<double, kAngles> lo_u, hi_u, lo_v, hi_v;
-  Extents() { clear(); }
+  std::array<double, kAngles> lo_u, hi_u, lo_v, hi_v, c, s;
+  Extents() {
+    for (int k = 0; k < kAngles; ++k) c[std::size_t(k)] = std::cos(pi * k / kAngles), s[std::size_t(k)] = std::sin(pi * k / kAngles);
+    clear();
+  }
   void clear() {
     lo_u.fill(1e300), lo_v.fill(1e300);
     hi_u.fill(-1e300), hi_v.fill(-1e300);
   }
-  static double cs(int k, bool sine) {
-    const double a = pi * k / kAngles;
-    return sine ? std::sin(a) : std::cos(a);
-  }
   void add(const Eigen::Vector2d& p) {
-    for (int k = 0; k < kAngles; ++k) {
-      const double c = cs(k, false), s = cs(k, true);
-      const double u = c * p.x() + s * p.y(), v = -s * p.x() + c * p.y();
-      const auto i = std::size_t(k);
+    for (std::size_t i = 0; i < std::size_t(kAngles); ++i) {
+      const double u = c[i] * p.x() + s[i] * p.y(), v = -s[i] * p.x() + c[i] * p.y();
       lo_u[i] = std::min(lo_u[i], u), hi_u[i] = std::max(hi_u[i], u);
       lo_v[i] = std::min(lo_v[i], v), hi_v[i] = std::max(hi_v[i], v);
     }
   }
-  // Best fitting frame (smallest box area) or -1.
-  int fit(double w, double h) const {
-    int best = -1;
-    double area = 1e300;
-    for (int k = 0; k < kAngles; ++k) {
-      const auto i = std::size_t(k);
-      const double du = hi_u[i] - lo_u[i], dv = hi_v[i] - lo_v[i];
-      if (du <= w && dv <= h && du * dv < area) area = du * dv, best = k;
-    }
-    return best;
-  }
   bool fits_with(const Eigen::Vector2d& p, double w, double h) const {
-    for (int k = 0; k < kAngles; ++k) {
-      const double c = cs(k, false), s = cs(k, true);
-      const double u = c * p.x() + s * p.y(), v = -s * p.x() + c * p.y();
-      const auto i = std::size_t(k);
+    for (std::size_t i = 0; i < std::size_t(kAngles); ++i) {
+      const double u = c[i] * p.x() + s[i] * p.y(), v = -s[i] * p.x() + c[i] * p.y();
       const double du = std::max(hi_u[i], u) - std::min(lo_u[i], u);
       const double dv = std::max(hi_v[i], v) - std::min(lo_v[i], v);
       if (du <= w && dv <= h) return true;
@@ -108,23 +107,30 @@ private:
   std::unordered_map<std::uint64_t, std::vector<Face>> cells_;
 };
 
-// The pieces grown one after another. A piece starts at a root triangle and grows depth first
-// over the opposite halfedges of its triangles; a triangle that does not fit becomes the root
-// of a later piece, or, when a ruling lies a few steps back towards the piece's start, the
-// subtree beyond that ruling is given back and starts the later piece there.
+std::vector<Eigen::Vector2d> hull_points(std::vector<Eigen::Vector2d> points) {
+  std::vector<Point_2> in, out;
+  for (const auto& p : points) in.emplace_back(p.x(), p.y());
+  CGAL::convex_hull_2(in.begin(), in.end(), std::back_inserter(out));
+  points.clear();
+  for (const Point_2& p : out) points.emplace_back(p.x(), p.y());
+  return points;
+}
+
+// One greedy pass (see grow_greedy). A piece starts at a root triangle and grows depth first
+// over the opposite halfedges of its triangles, the spine's next triangle last; a triangle that
+// does not fit ends the piece at the last spine ruling behind it, whose far side is given back
+// and becomes the next piece's root.
 class PieceGrowth {
 public:
-  PieceGrowth(const Ribbon& ribbon, const UnfoldOptions& options);
+  PieceGrowth(const Ribbon& ribbon, const GrowthPlan& plan);
   Growth run();
 
 private:
-  // A piece's first triangle: `entry` is its halfedge on the cut edge (a, b) it shares with
-  // `parent` of piece `from_piece` (no parent: the ribbon's first triangle).
+  // A piece's first triangle: `entry` is its halfedge on the cut edge it shares with `parent`
+  // (no parent: the ribbon's first triangle).
   struct Root {
     Face face, parent;
     Halfedge entry;
-    Vertex a, b;
-    int from_piece;
   };
   // A triangle to lay out next to its parent: `entry` is its halfedge on the edge they share.
   struct Step {
@@ -139,6 +145,7 @@ private:
   };
 
   int piece_of(Face f) const { return f == Face() ? -1 : piece_of_[f.idx()]; }
+  bool on_spine(Face f) const { return f != Face() && spine_at_[f.idx()] >= 0; }
   int local(Vertex v) const { return local_stamp_[v.idx()] == piece_ ? local_of_[v.idx()] : -1; }
   double length(Vertex a, Vertex b) const { return (p3_[a.idx()] - p3_[b.idx()]).norm(); }
   Corners corners_of(Face f) const;
@@ -147,37 +154,40 @@ private:
   void grow_piece(const Root& root);
   void lay_out_root(const Root& root);
   void push_children(Face f, Face parent);
+  bool fits_bed(const Eigen::Vector2d& p);
   bool overlaps(const Corners& tri, Face parent) const;
   void add(const Step& step, Vertex w, const Eigen::Vector2d& pw, const Corners& tri);
   void cut(const Step& step);
-  long ruling_behind(Face f) const;
+  void end_at(Face face, Face parent, Halfedge entry);
   void roll_back(std::size_t node);
   PieceDraft settle() const;
 
   const Ribbon& ribbon_;
   const Mesh& mesh_;
-  const UnfoldOptions& options_;
+  const GrowthPlan& plan_;
   const double W_, H_; // the bed less its margins
   std::vector<Eigen::Vector3d> p3_;
   double cell_ = 0;
-  std::vector<int> piece_of_, local_of_, local_stamp_;
+  std::vector<int> piece_of_, spine_at_, local_of_, local_stamp_;
   std::vector<std::size_t> node_of_; // per face its index in order_, while in the current piece
   std::vector<Root> roots_;
   Growth out_;
 
   // The piece being grown.
   int piece_ = -1;
+  Face root_face_;
   std::vector<Vertex> verts_;
   std::vector<Eigen::Vector2d> pos_;
+  std::vector<Eigen::Vector2d> hull_; // a point set with the piece's convex hull
+  std::size_t hull_upto_ = 0;         // pos_[hull_upto_..] are not in hull_ yet
   TriangleGrid grid_{1};
   Extents ext_;
   std::vector<Node> order_;
   std::vector<Step> stack_;
 };
 
-PieceGrowth::PieceGrowth(const Ribbon& ribbon, const UnfoldOptions& options)
-    : ribbon_(ribbon), mesh_(ribbon.mesh()), options_(options), W_(options.bed_width - 2 * options.margin),
-      H_(options.bed_height - 2 * options.margin) {
+PieceGrowth::PieceGrowth(const Ribbon& ribbon, const GrowthPlan& plan)
+    : ribbon_(ribbon), mesh_(ribbon.mesh()), plan_(plan), W_(plan.width), H_(plan.height) {
   for (Vertex v : mesh_.vertices()) p3_.push_back(ribbon.position(v));
   // Grid cells about two mean edges wide.
   double sum = 0;
@@ -187,20 +197,31 @@ PieceGrowth::PieceGrowth(const Ribbon& ribbon, const UnfoldOptions& options)
   }
   cell_ = std::max(1e-9, 2 * sum / (3.0 * double(mesh_.number_of_faces())));
   piece_of_.assign(mesh_.number_of_faces(), -1);
+  spine_at_.assign(mesh_.number_of_faces(), -1);
+  for (std::size_t t = 0; t < plan.spine.size(); ++t) spine_at_[plan.spine[t].idx()] = int(t);
   node_of_.assign(mesh_.number_of_faces(), 0);
   local_of_.assign(mesh_.number_of_vertices(), -1);
   local_stamp_.assign(mesh_.number_of_vertices(), -1);
 }
 
 Growth PieceGrowth::run() {
-  const Face first = *mesh_.faces().begin();
-  roots_.push_back({first, Face(), first_halfedge(mesh_, first), Vertex(), Vertex(), -1});
-  while (!roots_.empty()) {
-    const Root root = roots_.back();
-    roots_.pop_back();
-    if (piece_of(root.face) >= 0) continue;
-    grow_piece(root);
-    out_.pieces.push_back(settle());
+  const Face first = plan_.spine.empty() ? *mesh_.faces().begin() : plan_.spine.front();
+  roots_.push_back({first, Face(), first_halfedge(mesh_, first)});
+  auto grow_all = [&] {
+    while (!roots_.empty()) {
+      const Root root = roots_.back();
+      roots_.pop_back();
+      if (piece_of(root.face) >= 0) continue;
+      grow_piece(root);
+      out_.pieces.push_back(settle());
+    }
+  };
+  grow_all();
+  // Faces the pieces never reached (none in a disk) start pieces of their own.
+  for (Face f : mesh_.faces()) {
+    if (piece_of(f) >= 0) continue;
+    roots_.push_back({f, Face(), first_halfedge(mesh_, f)});
+    grow_all();
   }
   return std::move(out_);
 }
@@ -219,11 +240,17 @@ void PieceGrowth::place(Vertex v, const Eigen::Vector2d& p) {
 
 void PieceGrowth::grow_piece(const Root& root) {
   piece_ = int(out_.pieces.size());
-  if (root.parent != Face()) {
-    out_.cuts.push_back({root.a, root.b, root.from_piece, piece_, ribbon_.is_ruling(mesh_.edge(root.entry))});
+  root_face_ = root.face;
+  if (root.parent != Face() && piece_of(root.parent) >= 0) {
+    const Edge e = mesh_.edge(root.entry);
+    out_.cuts.push_back({mesh_.source(root.entry), mesh_.target(root.entry), piece_of(root.parent), piece_, ribbon_.is_ruling(e)});
+    const bool spine_edge = on_spine(root.face) && on_spine(root.parent);
+    out_.spine_cuts.push_back(spine_edge ? std::max(spine_at_[root.face.idx()], spine_at_[root.parent.idx()]) : -1);
   }
   verts_.clear();
   pos_.clear();
+  hull_.clear();
+  hull_upto_ = 0;
   grid_ = TriangleGrid(cell_);
   ext_.clear();
   order_.clear();
@@ -238,7 +265,7 @@ void PieceGrowth::grow_piece(const Root& root) {
     const Eigen::Vector2d pu = pos_[std::size_t(local(u))], pv = pos_[std::size_t(local(v))];
     const Eigen::Vector2d pw = apex(pu, pv, length(u, w), length(v, w));
     const Corners tri{pu, pv, pw};
-    const bool in_bed = ext_.fits_with(pw, W_, H_ * options_.piece_height);
+    const bool in_bed = fits_bed(pw);
     const bool overlap = in_bed && overlaps(tri, step.parent);
     if (in_bed && !overlap) {
       add(step, w, pw, tri);
@@ -255,13 +282,13 @@ void PieceGrowth::lay_out_root(const Root& root) {
   place(a, {0, 0});
   place(b, {length(a, b), 0});
   place(c, apex(pos_[0], pos_[1], length(a, c), length(b, c)));
-  for (const auto& p : pos_) ext_.add(p);
-  if (ext_.fit(W_, H_) < 0) {
+  if (!bed_fit_rotation(pos_, W_, H_)) {
     std::ostringstream s;
-    s << "the bed " << options_.bed_width << "x" << options_.bed_height << " mm (less a " << options_.margin
-      << " mm margin) is smaller than one triangle of the ribbon; give a larger bed or a narrower ribbon";
+    s << "the bed (less its margins: " << W_ << " x " << H_
+      << " mm) is smaller than one triangle of the ribbon; give a larger bed or a narrower ribbon";
     throw OptionError("unfold.bed_width", s.str());
   }
+  for (const auto& p : pos_) ext_.add(p);
   piece_of_[root.face.idx()] = piece_;
   node_of_[root.face.idx()] = 0;
   order_.push_back({root.face, root.parent, root.entry, 0, 0});
@@ -269,14 +296,45 @@ void PieceGrowth::lay_out_root(const Root& root) {
   push_children(root.face, root.parent);
 }
 
-// The free neighbours across f's three edges, in corner order, each to be laid out next to f.
+// The free neighbours across f's three edges, each to be laid out next to f: the spine's next
+// triangle first on the stack, so it comes last and a piece is a run along the spine. A forced
+// cut on the way starts a later piece instead.
 void PieceGrowth::push_children(Face f, Face parent) {
   Halfedge h = first_halfedge(mesh_, f);
+  Step spine_next{Face(), Face(), Halfedge()};
+  std::vector<Step> branches;
   for (int k = 0; k < 3; ++k, h = mesh_.next(h)) {
     const Halfedge across = mesh_.opposite(h);
     const Face n = mesh_.face(across);
-    if (n != Face() && n != parent && piece_of(n) < 0) stack_.push_back({n, f, across});
+    if (n == Face() || n == parent || piece_of(n) >= 0) continue;
+    if (on_spine(f) && on_spine(n)) {
+      const int t = std::max(spine_at_[f.idx()], spine_at_[n.idx()]);
+      if (std::size_t(t) < plan_.forced.size() && plan_.forced[std::size_t(t)]) {
+        roots_.push_back({n, f, across});
+        continue;
+      }
+      spine_next = {n, f, across};
+    } else {
+      branches.push_back({n, f, across});
+    }
   }
+  if (spine_next.face != Face()) stack_.push_back(spine_next);
+  stack_.insert(stack_.end(), branches.begin(), branches.end());
+}
+
+// Whether the piece with p added fits the bed in some rotation: the quick sampled test, then
+// the exact one over the convex hull.
+bool PieceGrowth::fits_bed(const Eigen::Vector2d& p) {
+  if (!std::isfinite(W_) && !std::isfinite(H_)) return true;
+  if (ext_.fits_with(p, W_, H_)) return true;
+  if (hull_upto_ < pos_.size()) {
+    hull_.insert(hull_.end(), pos_.begin() + long(hull_upto_), pos_.end());
+    hull_ = hull_points(std::move(hull_));
+    hull_upto_ = pos_.size();
+  }
+  std::vector<Eigen::Vector2d> with = hull_;
+  with.push_back(p);
+  return bool(bed_fit_rotation(with, W_, H_));
 }
 
 // Whether the new triangle's interior meets a triangle of the piece other than its parent.
@@ -296,35 +354,36 @@ void PieceGrowth::add(const Step& step, Vertex w, const Eigen::Vector2d& pw, con
   push_children(step.face, step.parent);
 }
 
-// The piece ends before `step`: at its own edge when that is a ruling or none is near,
-// otherwise at the nearest ruling behind it, whose far side is given back.
+// The piece ends before `step`, at the last ruling of the spine it reached: the step's own
+// edge when it is one, else one behind, whose far side is given back. Without such a ruling,
+// at the last spine edge reached; failing that (the branch of the root's own triangle does not
+// fit) the step's triangle alone starts a later piece.
 void PieceGrowth::cut(const Step& step) {
-  const long node = ribbon_.is_ruling(mesh_.edge(step.entry)) ? -1 : ruling_behind(step.parent);
-  if (node < 0) {
-    roots_.push_back({step.face, step.parent, step.entry, mesh_.source(step.entry), mesh_.target(step.entry), piece_});
-    return;
+  // The last spine triangle reached: the step's, or the one its branch hangs from.
+  Face y = step.face, parent = step.parent;
+  Halfedge entry = step.entry;
+  auto up = [&] {
+    y = parent;
+    const Node& n = order_[node_of_[y.idx()]];
+    parent = n.parent, entry = n.entry;
+  };
+  while (!on_spine(y) && y != root_face_) up();
+  Face fallback, fallback_parent;
+  Halfedge fallback_entry;
+  while (y != root_face_ && on_spine(y)) {
+    if (ribbon_.is_ruling(mesh_.edge(entry))) return end_at(y, parent, entry);
+    if (fallback == Face()) fallback = y, fallback_parent = parent, fallback_entry = entry;
+    if (piece_of(parent) != piece_) break;
+    up();
   }
-  const Node cn = order_[std::size_t(node)];
-  // The cut edge's ends in the order of the triangle's corners.
-  const Vertex apart = mesh_.target(mesh_.next(cn.entry));
-  std::vector<Vertex> shared;
-  for (Vertex x : ribbon_.corners(cn.face)) {
-    if (x != apart) shared.push_back(x);
-  }
-  roll_back(std::size_t(node));
-  roots_.push_back({cn.face, cn.parent, cn.entry, shared[0], shared[1], piece_});
+  if (fallback != Face()) return end_at(fallback, fallback_parent, fallback_entry);
+  roots_.push_back({step.face, step.parent, step.entry});
 }
 
-// The node, at most ruling_search steps from f back towards the piece's root, that was laid
-// out across a ruling; -1 if none.
-long PieceGrowth::ruling_behind(Face f) const {
-  for (int steps = 0; steps < options_.ruling_search; ++steps) {
-    const Node& node = order_[node_of_[f.idx()]];
-    if (piece_of(node.parent) != piece_) break; // the piece's root
-    if (ribbon_.is_ruling(mesh_.edge(node.entry))) return long(node_of_[f.idx()]);
-    f = node.parent;
-  }
-  return -1;
+// Gives `face` (and everything laid out after it) back, to start the next piece.
+void PieceGrowth::end_at(Face face, Face parent, Halfedge entry) {
+  if (piece_of(face) == piece_) roll_back(node_of_[face.idx()]);
+  roots_.push_back({face, parent, entry});
 }
 
 // Gives the subtree from order_[node] on back: it has not been laid out.
@@ -338,16 +397,18 @@ void PieceGrowth::roll_back(std::size_t node) {
   pos_.resize(cn.vertices_before);
   ext_.clear();
   for (const auto& p : pos_) ext_.add(p);
+  hull_.clear();
+  hull_upto_ = 0;
 }
 
-// The piece turned into its best bed frame and moved to the origin.
+// The piece turned into its best bed rotation and moved to the origin.
 PieceDraft PieceGrowth::settle() const {
-  int k = ext_.fit(W_, H_ * options_.piece_height);
-  if (k < 0) k = std::max(0, ext_.fit(W_, H_)); // a root triangle taller than the band
-  const double c = Extents::cs(k, false), s = Extents::cs(k, true);
+  const double r = bed_fit_rotation(pos_, W_, H_).value_or(0.0);
+  const double c = std::cos(r), s = std::sin(r);
   PieceDraft draft;
   draft.vertices = verts_;
-  for (const auto& p : pos_) draft.positions.emplace_back(c * p.x() + s * p.y(), -s * p.x() + c * p.y());
+  draft.rotation = r;
+  for (const auto& p : pos_) draft.positions.emplace_back(c * p.x() - s * p.y(), s * p.x() + c * p.y());
   Eigen::Vector2d lo = draft.positions[0];
   for (const auto& p : draft.positions) lo = lo.cwiseMin(p);
   for (auto& p : draft.positions) p -= lo;
@@ -359,10 +420,178 @@ PieceDraft PieceGrowth::settle() const {
   return draft;
 }
 
+// Dual-tree distances from `from` and the predecessor of each face on its path.
+std::vector<int> dual_bfs(const Mesh& m, Face from, std::vector<Face>& pred) {
+  std::vector<int> dist(m.number_of_faces(), -1);
+  pred.assign(m.number_of_faces(), Face());
+  std::queue<Face> q;
+  dist[from.idx()] = 0;
+  q.push(from);
+  while (!q.empty()) {
+    const Face f = q.front();
+    q.pop();
+    for (Halfedge h : CGAL::halfedges_around_face(m.halfedge(f), m)) {
+      const Face n = m.face(m.opposite(h));
+      if (n == Face() || dist[n.idx()] >= 0) continue;
+      dist[n.idx()] = dist[f.idx()] + 1;
+      pred[n.idx()] = f;
+      q.push(n);
+    }
+  }
+  return dist;
+}
+
+Face farthest(const std::vector<int>& dist) {
+  std::size_t best = 0;
+  for (std::size_t i = 0; i < dist.size(); ++i) {
+    if (dist[i] > dist[best]) best = i;
+  }
+  return Face(Mesh::size_type(best));
+}
+
+double lowest_arc(const Ribbon& ribbon, Face f) {
+  double a = std::numeric_limits<double>::infinity();
+  for (Vertex v : ribbon.corners(f)) a = std::min(a, ribbon.arc_length(v));
+  return a;
+}
+
+// Pieces shorter than this along the zipper are slivers: two mean ruling lengths.
+double sliver_length(const Ribbon& ribbon) {
+  double sum = 0;
+  std::size_t n = 0;
+  for (Edge e : ribbon.mesh().edges()) {
+    if (!ribbon.is_ruling(e)) continue;
+    sum += (ribbon.position(ribbon.mesh().vertex(e, 0)) - ribbon.position(ribbon.mesh().vertex(e, 1))).norm();
+    ++n;
+  }
+  return n ? 2 * sum / double(n) : 0;
+}
+
+// Per spine edge index t (between spine[t - 1] and spine[t]) whether it is a ruling and its
+// place along the zipper (the larger arc length of its ends).
+struct SpineEdges {
+  std::vector<char> ruling;
+  std::vector<double> arc;
+};
+
+SpineEdges spine_edges(const Ribbon& ribbon, const std::vector<Face>& spine) {
+  const Mesh& m = ribbon.mesh();
+  SpineEdges se{std::vector<char>(spine.size() + 1, 0), std::vector<double>(spine.size() + 1, 0)};
+  for (std::size_t t = 1; t < spine.size(); ++t) {
+    for (Halfedge h : CGAL::halfedges_around_face(m.halfedge(spine[t]), m)) {
+      if (m.face(m.opposite(h)) != spine[t - 1]) continue;
+      se.ruling[t] = ribbon.is_ruling(m.edge(h));
+      se.arc[t] = std::max(ribbon.arc_length(m.source(h)), ribbon.arc_length(m.target(h)));
+    }
+  }
+  return se;
+}
+
+// The spine cuts of a pass, sorted; false if some cut is off the spine or away from a ruling
+// (then the pieces are not the runs between the cuts).
+bool sorted_spine_cuts(const Growth& g, std::vector<int>& out) {
+  out.clear();
+  for (std::size_t i = 0; i < g.cuts.size(); ++i) {
+    if (g.spine_cuts[i] < 0 || !g.cuts[i].ruling) return false;
+    out.push_back(g.spine_cuts[i]);
+  }
+  std::sort(out.begin(), out.end());
+  return true;
+}
+
 } // namespace
 
+std::vector<Face> ribbon_spine(const Ribbon& ribbon) {
+  const Mesh& m = ribbon.mesh();
+  if (m.number_of_faces() == 0) return {};
+  std::vector<Face> pred;
+  const Face a = farthest(dual_bfs(m, *m.faces().begin(), pred));
+  const Face b = farthest(dual_bfs(m, a, pred));
+  std::vector<Face> spine;
+  for (Face f = b; f != Face(); f = pred[f.idx()]) spine.push_back(f); // b .. a
+  if (lowest_arc(ribbon, a) <= lowest_arc(ribbon, b)) std::reverse(spine.begin(), spine.end());
+  return spine;
+}
+
+Growth grow_greedy(const Ribbon& ribbon, const GrowthPlan& plan) { return PieceGrowth(ribbon, plan).run(); }
+
 Growth grow_pieces(const Ribbon& ribbon, const UnfoldOptions& options) {
-  return PieceGrowth(ribbon, options).run();
+  GrowthPlan plan;
+  plan.spine = ribbon_spine(ribbon);
+  plan.width = options.bed_width - 2 * options.margin;
+  plan.height = options.bed_height - 2 * options.margin;
+  if (options.roll_width > 0) {
+    plan.width = options.roll_width - 2 * options.margin;
+    plan.height = std::numeric_limits<double>::infinity();
+  }
+  Growth best = grow_greedy(ribbon, plan);
+  std::vector<int> cuts;
+  if (!sorted_spine_cuts(best, cuts)) return best;
+  // Slivers: a piece shorter than two ribbon widths along the zipper is lengthened by moving
+  // one of its cuts away from it, to a ruling that leaves its neighbour no sliver either; the
+  // move is kept only if the pieces stay as few (each run still fits, found by growing again).
+  const SpineEdges se = spine_edges(ribbon, plan.spine);
+  const double sliver = sliver_length(ribbon), total = zipper_length(ribbon);
+  auto place = [&](int i) { return i < 0 ? 0.0 : i >= int(cuts.size()) ? total : se.arc[std::size_t(cuts[std::size_t(i)])]; };
+  auto slivers = [&] {
+    int count = 0;
+    for (int i = 0; i <= int(cuts.size()); ++i) count += place(i) - place(i - 1) < sliver;
+    return count;
+  };
+  const int n = int(plan.spine.size());
+  std::vector<char> tried(cuts.size() + 1, 0);
+  for (int round = 0; round <= int(cuts.size()) && !cuts.empty(); ++round) {
+    int piece = -1; // piece i runs from cut i - 1 to cut i
+    for (int i = 0; i <= int(cuts.size()); ++i) {
+      if (!tried[std::size_t(i)] && place(i) - place(i - 1) < sliver) piece = i;
+    }
+    if (piece < 0) break;
+    tried[std::size_t(piece)] = 1;
+    const int before = slivers();
+    std::vector<std::vector<int>> options_;
+    if (piece > 0) { // the cut before it, moved back
+      const double want = place(piece) - sliver, floor_ = place(piece - 2) + sliver;
+      for (int t = cuts[std::size_t(piece - 1)]; t > (piece >= 2 ? cuts[std::size_t(piece - 2)] : 0); --t) {
+        if (!se.ruling[std::size_t(t)] || se.arc[std::size_t(t)] > want) continue;
+        if (se.arc[std::size_t(t)] >= floor_) {
+          std::vector<int> c = cuts;
+          c[std::size_t(piece - 1)] = t;
+          options_.push_back(c);
+        }
+        break;
+      }
+    }
+    if (piece < int(cuts.size())) { // the cut after it, moved on
+      const double want = place(piece - 1) + sliver, ceil_ = place(piece + 1) - sliver;
+      const int end = piece + 1 < int(cuts.size()) ? cuts[std::size_t(piece + 1)] : n;
+      for (int t = cuts[std::size_t(piece)]; t < end; ++t) {
+        if (!se.ruling[std::size_t(t)] || se.arc[std::size_t(t)] < want) continue;
+        if (se.arc[std::size_t(t)] <= ceil_) {
+          std::vector<int> c = cuts;
+          c[std::size_t(piece)] = t;
+          options_.push_back(c);
+        }
+        break;
+      }
+    }
+    for (const std::vector<int>& c : options_) {
+      GrowthPlan forced = plan;
+      forced.forced.assign(std::size_t(n) + 1, 0);
+      for (int t : c) forced.forced[std::size_t(t)] = 1;
+      Growth g = grow_greedy(ribbon, forced);
+      std::vector<int> gc;
+      if (g.pieces.size() != best.pieces.size() || !sorted_spine_cuts(g, gc)) continue;
+      const std::vector<int> keep = cuts;
+      cuts = gc;
+      if (slivers() < before) {
+        g.overlap_cuts = best.overlap_cuts, g.bed_cuts = best.bed_cuts; // why the cuts are needed
+        best = std::move(g);
+        break;
+      }
+      cuts = keep;
+    }
+  }
+  return best;
 }
 
 } // namespace zipit::detail

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "zipit/mesh/error.hpp"
@@ -40,15 +41,20 @@ void UnfoldOptions::validate() const {
   if (!(bed_height > 0) || !std::isfinite(bed_height)) {
     throw OptionError("unfold.bed_height", "must be a positive number of mm");
   }
-  if (!(margin >= 0)) throw OptionError("unfold.margin", "must be a number of mm >= 0");
-  if (2 * margin >= std::min(bed_width, bed_height)) {
+  if (!(margin >= 0) || !std::isfinite(margin)) throw OptionError("unfold.margin", "must be a number of mm >= 0");
+  if (roll_width == 0 && 2 * margin >= std::min(bed_width, bed_height)) {
     std::ostringstream s;
     s << "the bed " << bed_width << "x" << bed_height << " mm leaves no room inside the " << margin
       << " mm kept free at its edges; give a larger bed";
     throw OptionError(bed_width <= bed_height ? "unfold.bed_width" : "unfold.bed_height", s.str());
   }
-  if (ruling_search < 0) throw OptionError("unfold.ruling_search", "must be >= 0");
-  if (!(piece_height > 0 && piece_height <= 1)) throw OptionError("unfold.piece_height", "must be in (0, 1]");
+  if (!(roll_width >= 0) || !std::isfinite(roll_width)) throw OptionError("unfold.roll_width", "must be a number of mm >= 0");
+  if (roll_width > 0 && 2 * margin >= roll_width) {
+    std::ostringstream s;
+    s << "the roll " << roll_width << " mm wide leaves no room inside the " << margin
+      << " mm kept free at its edges; give a wider roll";
+    throw OptionError("unfold.roll_width", s.str());
+  }
 }
 
 bool triangles_overlap(const std::array<Eigen::Vector2d, 3>& a, const std::array<Eigen::Vector2d, 3>& b) {
@@ -81,19 +87,27 @@ Layout unfold(const Ribbon& ribbon, const UnfoldOptions& options) {
   layout.cuts = std::move(growth.cuts);
   layout.overlap_cuts = growth.overlap_cuts;
   layout.bed_cuts = growth.bed_cuts;
+  detail::GrowthPlan unbounded;
+  unbounded.spine = detail::ribbon_spine(ribbon);
+  unbounded.width = unbounded.height = std::numeric_limits<double>::infinity();
+  layout.pieces_unbounded_bed = int(detail::grow_greedy(ribbon, unbounded).pieces.size());
   measure(ribbon, growth.pieces, layout);
-  layout.sheets = detail::nest_pieces(growth.pieces, options);
-  layout.sheet_width = options.bed_width;
-  layout.sheet_height = options.bed_height;
+  layout.sheets = detail::nest_pieces(growth.pieces, options, layout.roll_length);
+  const bool roll = options.roll_width > 0;
+  layout.sheet_width = roll ? options.roll_width : options.bed_width;
+  layout.sheet_height = roll ? layout.roll_length : options.bed_height;
   double area = 0;
   for (const detail::PieceDraft& d : growth.pieces) {
     FlatPiece piece(d.positions, d.vertices, d.triangles, d.faces);
     piece.sheet = d.sheet;
     piece.area = d.area;
+    piece.rotation = d.rotation * 180 / 3.14159265358979323846;
+    if (piece.rotation < 0) piece.rotation += 360;
     area += piece.area;
     layout.pieces.push_back(std::move(piece));
   }
-  layout.utilization = layout.sheets ? area / (layout.sheets * options.bed_width * options.bed_height) : 0;
+  const double sheet_area = layout.sheets * layout.sheet_width * layout.sheet_height;
+  layout.utilization = sheet_area > 0 ? area / sheet_area : 0;
   return layout;
 }
 

@@ -4,11 +4,12 @@
 //
 // A triangulated disk without interior vertices unfolds exactly: its dual graph is a tree, and
 // laying the triangles out one by one along it keeps every edge length (to round-off). Pieces
-// grow depth-first along that tree, from the ribbon's face 0 across the opposite halfedges of
-// each triangle's edges; a triangle that would overlap its piece (tested with CGAL's exact
-// orientation predicate against nearby triangles from a grid) or push the piece beyond the bed
-// starts a new piece. The cut is moved back to the nearest ruling when one is close, so
-// cuts are straight, equally long on both sides, and sewn flat.
+// grow along the tree's longest path (the spine) from the zipper's start; a triangle that would
+// overlap its piece (CGAL's exact orientation predicate against nearby triangles from a grid)
+// or leave no rotation, at any angle, in which the piece fits the bed ends the piece at the last
+// ruling it reached, so cuts are straight, equally long on both sides, and sewn flat. Each
+// piece is as long as it can be, which gives the fewest pieces (see piece_growth.cpp for why);
+// slivers are avoided by moving cuts where that keeps the count.
 #include <array>
 #include <cstddef>
 #include <memory>
@@ -22,13 +23,10 @@ namespace zipit {
 
 struct UnfoldOptions {
   double bed_width = 600, bed_height = 400; ///< mm
+  /// > 0: a roll this wide (mm) with no length limit instead of the bed; the layout is one
+  /// sheet as long as the roll it uses.
+  double roll_width = 0;
   double margin = 5;  ///< free border of every sheet and gap between pieces, mm
-  /// How many triangles a cut may move back towards the piece's start to land on a ruling.
-  int ruling_search = 64;
-  /// Pieces grow until their turned bounding box no longer fits bed width x (this fraction of
-  /// the bed height): curved strips as long as the bed but only part of its height nest several
-  /// to a sheet, where pieces spanning the bed's diagonal would each take a sheet of their own.
-  double piece_height = 0.25;
   /// Throws zipit::OptionError naming the field ("unfold.bed_width", "unfold.margin", ...).
   void validate() const;
 };
@@ -55,6 +53,9 @@ public:
 
   int sheet = 0;   ///< the sheet it is placed on
   double area = 0; ///< mm^2
+  /// Degrees counter-clockwise, in [0, 360), that the piece was turned from its unfolding frame
+  /// (its first cut edge, or the ribbon's first edge, along +x) to its place on the sheet.
+  double rotation = 0;
 
   const Mesh& mesh() const { return *mesh_; }
   Eigen::Vector2d position(Vertex v) const;
@@ -86,7 +87,10 @@ struct Layout {
   std::vector<FlatPiece> pieces;
   std::vector<PieceCut> cuts;
   int sheets = 0;
-  double sheet_width = 0, sheet_height = 0;
+  double sheet_width = 0, sheet_height = 0; ///< a roll: its width and the length used
+  double roll_length = 0;      ///< on a roll, the length used (mm, margins included); else 0
+  /// The pieces on an unbounded bed (only overlaps cut): no bed can give fewer.
+  int pieces_unbounded_bed = 0;
   double utilization = 0;      ///< piece area / sheet area, over all sheets
   double max_edge_error = 0;   ///< largest |flat - 3D| edge length, mm
   int flipped = 0;             ///< flat triangles with negative orientation

@@ -17,7 +17,8 @@ struct PieceDraft {
   std::vector<Eigen::Vector2d> positions;
   std::vector<Face> faces;
   std::vector<std::array<int, 3>> triangles;
-  double area = 0; ///< mm^2
+  double area = 0;     ///< mm^2
+  double rotation = 0; ///< radians counter-clockwise from the unfolding frame to the current one
   int sheet = 0;
 };
 
@@ -26,18 +27,39 @@ struct PieceDraft {
 struct Growth {
   std::vector<PieceDraft> pieces;
   std::vector<PieceCut> cuts;
+  /// Per cut, its edge's index on the spine (the edge between spine[t - 1] and spine[t]), or -1
+  /// for a cut off the spine.
+  std::vector<int> spine_cuts;
   int overlap_cuts = 0, bed_cuts = 0;
 };
 
-/// Lays the ribbon's triangles out depth first along its dual tree (walking opposite
-/// halfedges from face 0), starting a piece where the next triangle would overlap its piece or
-/// leave the bed, cut back to a ruling where one is near. Throws zipit::OptionError naming
-/// "unfold.bed_width" when one triangle does not fit the bed.
+/// The longest path of the ribbon's dual tree (triangles joined across their shared edges),
+/// from the end where the zipper starts: the strip's backbone. Every other triangle hangs off
+/// it in a short branch (a fill's fan), and every spine edge cuts the ribbon in two.
+std::vector<Face> ribbon_spine(const Ribbon& ribbon);
+
+/// How one greedy pass cuts: along `spine`, on a bed of width x height (less margins; either
+/// may be infinite), cutting at least at the spine edges flagged in `forced` (by spine index).
+struct GrowthPlan {
+  std::vector<Face> spine;
+  std::vector<char> forced;
+  double width = 0, height = 0;
+};
+
+/// One greedy pass: pieces grow from spine[0] depth first (branches before the spine's next
+/// triangle) until the next triangle would overlap the piece or no rotation fits the bed, and
+/// the piece then ends at the last ruling of the spine it reached (a cut off the spine or at a
+/// non-ruling edge only where the piece holds no such ruling). Throws zipit::OptionError
+/// naming "unfold.bed_width" when one triangle does not fit the bed.
+Growth grow_greedy(const Ribbon& ribbon, const GrowthPlan& plan);
+
+/// The fewest pieces (grow_greedy), with slivers shorter than two ribbon widths avoided where
+/// moving cuts between the forward and the backward greedy cuts allows it.
 Growth grow_pieces(const Ribbon& ribbon, const UnfoldOptions& options);
 
-/// Places the pieces on sheets, largest area first, each at the lowest then leftmost free place
-/// of the first sheet where it fits, in any quarter turn; sets their sheet and positions (sheet
-/// mm, inside the margin). Returns the number of sheets.
-int nest_pieces(std::vector<PieceDraft>& pieces, const UnfoldOptions& options);
+/// Places the pieces on sheets (or one roll), keeping each piece's fitting rotation up to half
+/// and quarter turns; sets their sheet, positions (sheet mm, inside the margin) and rotation.
+/// Returns the number of sheets; on a roll, `roll_length` gets the length used.
+int nest_pieces(std::vector<PieceDraft>& pieces, const UnfoldOptions& options, double& roll_length);
 
 } // namespace zipit::detail
