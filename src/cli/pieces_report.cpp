@@ -40,7 +40,10 @@ json pieces_report(const PipelineResult& run) {
   }
   std::vector<double> start(l.pieces.size(), std::numeric_limits<double>::infinity());
   for (std::size_t i = 0; i < l.pieces.size(); ++i) {
-    for (Vertex v : l.pieces[i].mesh().vertices()) start[i] = std::min(start[i], run.ribbon.arc_length(l.pieces[i].ribbon_vertex(v)));
+    for (Vertex v : l.pieces[i].mesh().vertices()) {
+      const Vertex r = l.pieces[i].ribbon_vertex(v);
+      if (run.ribbon.side(r) != RibbonSide::open) start[i] = std::min(start[i], run.ribbon.arc_length(r));
+    }
   }
   json list = json::array();
   for (std::size_t i = 0; i < l.pieces.size(); ++i) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "zipit/unfold/detail/nesting.hpp"
 
@@ -94,17 +95,22 @@ std::vector<Shape> shapes_of(const PieceDraft& piece, double W, double H, const 
       sh.pos.emplace_back(c * p.x() - sn * p.y(), sn * p.x() + c * p.y());
       lo = lo.cwiseMin(sh.pos.back()), hi = hi.cwiseMax(sh.pos.back());
     }
-    if (hi.x() - lo.x() > W || hi.y() - lo.y() > H) continue;
+    // The fitting rotation fits to round-off (bed_fit_rotation's slack); so does a piece here.
+    constexpr double slack = 1e-6;
+    if (hi.x() - lo.x() > W + slack || hi.y() - lo.y() > H + slack) continue;
     for (auto& p : sh.pos) p -= lo;
     sh.w = int(std::floor((hi.x() - lo.x()) / r.cell_mm)) + 1;
     sh.h = int(std::floor((hi.y() - lo.y()) / r.cell_mm)) + 1;
-    sh.max_x = int(std::floor((W - (hi.x() - lo.x())) / r.cell_mm));
-    sh.max_y = int(std::floor((H - (hi.y() - lo.y())) / r.cell_mm));
+    sh.max_x = std::max(0, int(std::floor((W - (hi.x() - lo.x())) / r.cell_mm)));
+    sh.max_y = std::max(0, int(std::floor((H - (hi.y() - lo.y())) / r.cell_mm)));
     if (sh.max_x < 0 || sh.max_y < 0) continue;
     covered_and_kept_cells(coverage_mask(piece, sh, r.cell_mm), r.gap, sh);
     shapes.push_back(std::move(sh));
   }
-  if (shapes.empty()) throw std::logic_error("unfold: a piece does not fit the bed in any turn");
+  if (shapes.empty()) {
+    throw std::logic_error("unfold: a piece does not fit the bed in its fitting rotation (" + std::to_string(W) + " x " +
+                           std::to_string(H) + " mm)");
+  }
   return shapes;
 }
 

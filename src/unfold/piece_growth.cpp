@@ -158,7 +158,7 @@ private:
   bool overlaps(const Corners& tri, Face parent) const;
   void add(const Step& step, Vertex w, const Eigen::Vector2d& pw, const Corners& tri);
   void cut(const Step& step);
-  void end_at(Face face, Face parent, Halfedge entry);
+  void give_back(Face face, Face parent, Halfedge entry);
   void roll_back(std::size_t node);
   PieceDraft settle() const;
 
@@ -359,7 +359,6 @@ void PieceGrowth::add(const Step& step, Vertex w, const Eigen::Vector2d& pw, con
 // at the last spine edge reached; failing that (the branch of the root's own triangle does not
 // fit) the step's triangle alone starts a later piece.
 void PieceGrowth::cut(const Step& step) {
-  // The last spine triangle reached: the step's, or the one its branch hangs from.
   Face y = step.face, parent = step.parent;
   Halfedge entry = step.entry;
   auto up = [&] {
@@ -367,21 +366,29 @@ void PieceGrowth::cut(const Step& step) {
     const Node& n = order_[node_of_[y.idx()]];
     parent = n.parent, entry = n.entry;
   };
-  while (!on_spine(y) && y != root_face_) up();
+  // In a branch (a fill hanging off the spine, possibly long where a fill joins distant parts
+  // of the curve): cut the branch at its nearest ruling behind the step; the piece goes on.
+  if (!on_spine(y)) {
+    while (!on_spine(y) && y != root_face_) {
+      if (ribbon_.is_ruling(mesh_.edge(entry))) return give_back(y, parent, entry);
+      up();
+    }
+    return give_back(step.face, step.parent, step.entry); // no ruling in the branch: cut here
+  }
+  // On the spine: the piece ends at the last spine ruling it reached.
   Face fallback, fallback_parent;
   Halfedge fallback_entry;
   while (y != root_face_ && on_spine(y)) {
-    if (ribbon_.is_ruling(mesh_.edge(entry))) return end_at(y, parent, entry);
+    if (ribbon_.is_ruling(mesh_.edge(entry))) return give_back(y, parent, entry);
     if (fallback == Face()) fallback = y, fallback_parent = parent, fallback_entry = entry;
     if (piece_of(parent) != piece_) break;
     up();
   }
-  if (fallback != Face()) return end_at(fallback, fallback_parent, fallback_entry);
-  roots_.push_back({step.face, step.parent, step.entry});
+  give_back(fallback, fallback_parent, fallback_entry);
 }
 
-// Gives `face` (and everything laid out after it) back, to start the next piece.
-void PieceGrowth::end_at(Face face, Face parent, Halfedge entry) {
+// Gives `face` (and its subtree, all laid out after it) back, to start a later piece.
+void PieceGrowth::give_back(Face face, Face parent, Halfedge entry) {
   if (piece_of(face) == piece_) roll_back(node_of_[face.idx()]);
   roots_.push_back({face, parent, entry});
 }
@@ -441,20 +448,6 @@ std::vector<int> dual_bfs(const Mesh& m, Face from, std::vector<Face>& pred) {
   return dist;
 }
 
-Face farthest(const std::vector<int>& dist) {
-  std::size_t best = 0;
-  for (std::size_t i = 0; i < dist.size(); ++i) {
-    if (dist[i] > dist[best]) best = i;
-  }
-  return Face(Mesh::size_type(best));
-}
-
-double lowest_arc(const Ribbon& ribbon, Face f) {
-  double a = std::numeric_limits<double>::infinity();
-  for (Vertex v : ribbon.corners(f)) a = std::min(a, ribbon.arc_length(v));
-  return a;
-}
-
 // Pieces shorter than this along the zipper are slivers: two mean ruling lengths.
 double sliver_length(const Ribbon& ribbon) {
   double sum = 0;
@@ -504,12 +497,33 @@ bool sorted_spine_cuts(const Growth& g, std::vector<int>& out) {
 std::vector<Face> ribbon_spine(const Ribbon& ribbon) {
   const Mesh& m = ribbon.mesh();
   if (m.number_of_faces() == 0) return {};
+  // From the triangle holding the zipper's start to the one holding its end (two-sided
+  // vertices only: open-boundary points carry no zipper position).
+  Face a = *m.faces().begin(), b = a;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (Face f : m.faces()) {
+    for (Vertex v : ribbon.corners(f)) {
+      if (ribbon.side(v) == RibbonSide::open) continue;
+      if (ribbon.arc_length(v) < lo) lo = ribbon.arc_length(v), a = f;
+      if (ribbon.arc_length(v) > hi) hi = ribbon.arc_length(v), b = f;
+    }
+  }
   std::vector<Face> pred;
-  const Face a = farthest(dual_bfs(m, *m.faces().begin(), pred));
-  const Face b = farthest(dual_bfs(m, a, pred));
+  // Out to the farthest triangle beyond each end, so the spine runs from leaf to leaf.
+  auto extend = [&](Face end, Face other) {
+    const std::vector<int> from_other = dual_bfs(m, other, pred);
+    const std::vector<int> from_end = dual_bfs(m, end, pred);
+    Face best = end;
+    for (Face f : m.faces()) {
+      // Beyond `end`: farther from `other` by exactly the distance to `end`.
+      if (from_other[f.idx()] == from_other[end.idx()] + from_end[f.idx()] && from_end[f.idx()] > from_end[best.idx()]) best = f;
+    }
+    return best;
+  };
+  const Face start = extend(a, b), finish = extend(b, a);
+  dual_bfs(m, finish, pred);
   std::vector<Face> spine;
-  for (Face f = b; f != Face(); f = pred[f.idx()]) spine.push_back(f); // b .. a
-  if (lowest_arc(ribbon, a) <= lowest_arc(ribbon, b)) std::reverse(spine.begin(), spine.end());
+  for (Face f = start; f != Face(); f = pred[f.idx()]) spine.push_back(f);
   return spine;
 }
 
@@ -525,6 +539,25 @@ Growth grow_pieces(const Ribbon& ribbon, const UnfoldOptions& options) {
     plan.height = std::numeric_limits<double>::infinity();
   }
   Growth best = grow_greedy(ribbon, plan);
+  // Among cuttings with that few pieces, the one whose pieces fit the narrowest band of the bed
+  // (bed width x a fraction of its height, found by bisection): long narrow pieces nest several
+  // to a sheet, where pieces spanning the bed's diagonal would each take a sheet of their own.
+  if (std::isfinite(plan.height) && best.pieces.size() > 1) {
+    double lo = 0, hi = 1;
+    for (int step = 0; step < 6; ++step) {
+      GrowthPlan band = plan;
+      band.height = plan.height * 0.5 * (lo + hi);
+      try {
+        Growth g = grow_greedy(ribbon, band);
+        if (g.pieces.size() > best.pieces.size()) throw 0;
+        hi = 0.5 * (lo + hi);
+        best = std::move(g);
+      } catch (...) { // more pieces, or a triangle wider than the band
+        lo = 0.5 * (lo + hi);
+      }
+    }
+    plan.height *= hi;
+  }
   std::vector<int> cuts;
   if (!sorted_spine_cuts(best, cuts)) return best;
   // Slivers: a piece shorter than two ribbon widths along the zipper is lengthened by moving
