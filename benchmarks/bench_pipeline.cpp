@@ -47,7 +47,10 @@ int main(int argc, char** argv) {
                           {"width_mm", r.width_mm},
                           {"zipper_m", r.spiral.length / 1000},
                           {"pieces", r.layout.pieces.size()},
+                          {"pieces_unbounded_bed", r.layout.pieces_unbounded_bed},
+                          {"pieces_per_m", 1000.0 * double(r.layout.pieces.size()) / r.spiral.length},
                           {"sheets", r.layout.sheets},
+                          {"utilization", r.layout.utilization},
                           {"hausdorff_rel", r.ribbon_metrics.hausdorff / r.ribbon_metrics.bbox_diagonal},
                           {"peak_mib", zipit::bench::peak_memory_mib()}};
       for (const auto& [stage, s] : r.seconds) line[stage + "_s"] = s;
