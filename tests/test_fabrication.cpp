@@ -65,7 +65,7 @@ TEST_CASE("fabrication: markers every marker_spacing mm on both sides, and the s
 TEST_CASE("fabrication: the OBJ files list the ribbon's and the pieces' vertices and faces", "[fabrication]") {
   const Ribbon ribbon = straight_strip();
   UnfoldOptions bed;
-  bed.bed_width = 200; // two pieces at least
+  bed.bed_width = bed.bed_height = 200; // the 300 mm strip fits no rotation: two pieces at least
   const Layout layout = unfold(ribbon, bed);
   REQUIRE(layout.pieces.size() > 1);
   test::ScratchDir dir;
