@@ -949,3 +949,35 @@ TEST_CASE("cli make: --out inside a read-only folder fails and leaves nothing", 
 }
 
 #endif // ZIPIT_CLI_PATH
+
+TEST_CASE("cli make: --roll lays every piece on one roll and reports the length used; pieces list", "[cli][make]") {
+  const MakeRun& r = good_run("--roll 600");
+  const json& u = r.report["unfold"];
+  CHECK(u["sheets"].get<int>() == 1);
+  const double length = u["roll_length_mm"].get<double>();
+  CHECK(length > 0);
+  CHECK(u["bed_mm"][0].get<double>() == 600);
+  CHECK(u["bed_mm"][1].get<double>() == Approx(length));
+  CHECK(u["pieces_unbounded_bed"].get<int>() <= u["pieces"].get<int>());
+  const json& pieces = r.report["pieces"];
+  REQUIRE(pieces.size() == u["pieces"].get<std::size_t>());
+  double top = 0;
+  for (const json& p : pieces) {
+    CHECK(p["sheet"].get<int>() == 1);
+    CHECK(p["position"][0].get<double>() + p["size_mm"][0].get<double>() <= 600 - 5 + 1e-6);
+    top = std::max(top, p["position"][1].get<double>() + p["size_mm"][1].get<double>());
+  }
+  CHECK(top + 5 == Approx(length)); // the margin after the last piece
+  // The default run's list: P1 on sheet 1 with no previous piece, neighbours both ways.
+  const json& list = good_run().report["pieces"];
+  REQUIRE(!list.empty());
+  CHECK(list[0]["sheet"].get<int>() == 1);
+  CHECK(list[0]["neighbours"]["previous"].is_null());
+  for (const json& p : list) {
+    if (p["neighbours"]["next"].is_null()) continue;
+    const json& next = list[p["neighbours"]["next"].get<std::size_t>() - 1];
+    CHECK(next["neighbours"]["all"].dump().find(std::to_string(p["piece"].get<int>())) != std::string::npos);
+  }
+  // --roll and --bed exclude each other.
+  CHECK(make_run("--roll 600 --bed 600x400").run.exit_code != 0);
+}
