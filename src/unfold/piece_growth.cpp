@@ -547,14 +547,13 @@ Growth grow_pieces(const Ribbon& ribbon, const UnfoldOptions& options) {
     for (int step = 0; step < 6; ++step) {
       GrowthPlan band = plan;
       band.height = plan.height * 0.5 * (lo + hi);
+      bool as_few = false;
       try {
         Growth g = grow_greedy(ribbon, band);
-        if (g.pieces.size() > best.pieces.size()) throw 0;
-        hi = 0.5 * (lo + hi);
-        best = std::move(g);
-      } catch (...) { // more pieces, or a triangle wider than the band
-        lo = 0.5 * (lo + hi);
+        if (g.pieces.size() <= best.pieces.size()) best = std::move(g), as_few = true;
+      } catch (const OptionError&) { // a triangle wider than the band
       }
+      (as_few ? hi : lo) = 0.5 * (lo + hi);
     }
     plan.height *= hi;
   }
