@@ -60,7 +60,7 @@ zipit_module(unfold DEPENDS zipit::ribbon SOURCES
 # plan's pictures share the decomposition's colours and SVG text helpers.
 zipit_module(plan DEPENDS zipit::unfold zipit::decompose SOURCES
   src/plan/param_view.cpp src/plan/cut_plan.cpp src/plan/preview.cpp src/plan/fabrication.cpp
-  src/plan/zipper_metrics.cpp)
+  src/plan/zipper_metrics.cpp src/plan/sewability.cpp src/plan/label_layout.cpp src/plan/sheet_furniture.cpp)
 
 # zipit::zipit: the whole method behind one call (pipeline.hpp), and every stage with it.
 add_library(zipit src/pipeline/pipeline.cpp src/pipeline/budget.cpp src/pipeline/finite_output.cpp)

@@ -24,6 +24,8 @@ add_executable(zipit_tests
   test_spiral.cpp
   test_ribbon.cpp
   test_zipper_metrics.cpp
+  test_sewability.cpp
+  test_label_layout.cpp
   test_fabrication.cpp
   test_cli_make.cpp
   test_cli_catalogue.cpp

@@ -477,7 +477,7 @@ void check_report() {
   const json& z = rep["zipper"];
   const double zipper = z["length_mm"].get<double>();
   CHECK(zipper == Approx(length).epsilon(1e-9)); // the zipper runs along the whole curve
-  CHECK(z["markers"] == 2 * long(std::floor(zipper / 50)) + 1); // both sides every 50 mm, and START
+  CHECK(z["markers"] == 2 * long(std::floor(zipper / 50)) + 4); // both sides every 50 mm, START and END on both
   CHECK(z["side_mismatch_mm"].get<double>() < 1e-6);
 
   const json& t = rep["seconds"];
@@ -565,7 +565,7 @@ for f in sys.argv[1:]:
   CHECK(parsed == texts);
 }
 
-// Zipper markers come in numbered pairs, with one START; piece and cut labels.
+// Zipper markers come in numbered pairs, START and END on both sides; piece and cut labels.
 void check_markers() {
   const MakeRun& r = good_run();
   const double length = r.report["zipper"]["length_mm"].get<double>();
@@ -576,11 +576,13 @@ void check_markers() {
 
   std::map<long, int> numbers;
   std::map<std::string, int> words;
-  std::size_t ticks = 0, closed_marks = 0;
+  std::size_t ticks = 0, closed_marks = 0, sheets = 0, titles = 0;
   for (const Sheet& s : read_sheets(r)) {
+    ++sheets;
     for (const std::string& t : s.texts) {
       if (is_integer(t)) ++numbers[std::stol(t)];
-      else ++words[t];
+      else if (t.find(" - sheet ") != std::string::npos) ++titles;
+      else if (t != "tape A" && t != "tape B" && t != "100 mm" && t.find(": ") == std::string::npos) ++words[t];
     }
     for (const SvgPath& m : s.marks) (m.closed ? closed_marks : ticks) += 1;
   }
@@ -589,7 +591,8 @@ void check_markers() {
     CHECK(numbers[k] == 2); // once on each side of the zipper
   }
   CHECK(int(numbers.size()) == n); // no number outside 1..floor(L/50)
-  CHECK(words["START"] == 1);
+  for (const char* end : {"START A", "START B", "END A", "END B"}) CHECK(words[end] == 1);
+  CHECK(titles == sheets);
   for (long k = 1; k <= pieces; ++k) {
     INFO("piece " << k);
     CHECK(words["P" + std::to_string(k)] == 1);
@@ -599,12 +602,13 @@ void check_markers() {
       INFO("cut " << k);
       CHECK(words["C" + std::to_string(k)] == 2); // one on each piece of the cut
     }
-    CHECK(long(words.size()) == 1 + pieces + cuts); // nothing else is written on the sheets
-    // One tick per numbered marker and for START, and one on each side of every cut.
-    CHECK(long(ticks) == r.report["zipper"]["markers"].get<long>() + 2 * cuts);
+    CHECK(long(words.size()) == 4 + pieces + cuts); // nothing else is written on the sheets
+    // One tick per numbered marker and for START and END, one on each side of every cut, and
+    // the scale bar's line and end ticks on every sheet.
+    CHECK(long(ticks) == r.report["zipper"]["markers"].get<long>() + 2 * cuts + 3 * long(sheets));
   }
   CHECK(closed_marks == 0); // no sewing lines without a seam allowance
-  CHECK(r.report["zipper"]["markers"] == 2 * n + 1);
+  CHECK(r.report["zipper"]["markers"] == 2 * n + 4);
 }
 
 // The DXF sheets hold closed CUT polylines matching the SVG; ezdxf reads them.
@@ -740,7 +744,7 @@ TEST_CASE("cli make: the T shape gives the files and report of the contract", "[
   SECTION("report.json: every key, sound figures") { check_report(); }
   SECTION("sheet SVGs at 600x400 mm, outlines on the bed and apart") { check_sheets(good_run(), 600, 400); }
   SECTION("sheet SVGs parse as XML") { check_sheet_xml(); }
-  SECTION("zipper markers in numbered pairs, one START") { check_markers(); }
+  SECTION("zipper markers in numbered pairs, START and END on both sides") { check_markers(); }
   SECTION("DXF sheets") { check_dxf(); }
   SECTION("ribbon.obj and flat.obj") { check_ribbon_obj(); }
 }

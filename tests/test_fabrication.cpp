@@ -56,7 +56,7 @@ TEST_CASE("fabrication: markers every marker_spacing mm on both sides, and the s
   const CutPlan plan = make_cut_plan(ribbon, layout, o);
   CHECK(plan.zipper_length == 300);
   CHECK(plan.marker_spacing == 40);
-  CHECK(plan.markers == 2 * 7 + 1); // 40 .. 280 on both sides, and START
+  CHECK(plan.markers == 2 * 7 + 4); // 40 .. 280 on both sides, START and END on both
   REQUIRE(plan.sheets.size() == 1);
   REQUIRE(plan.sheets[0].cut.size() == 1);
   CHECK(plan.sheets[0].cut[0].points.size() == ribbon.mesh().number_of_vertices());

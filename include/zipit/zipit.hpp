@@ -32,5 +32,8 @@
 #include "zipit/plan/cut_plan.hpp"
 #include "zipit/plan/fabrication.hpp"
 #include "zipit/plan/preview.hpp"
+#include "zipit/plan/label_layout.hpp"
+#include "zipit/plan/sewability.hpp"
+#include "zipit/plan/sheet_furniture.hpp"
 #include "zipit/plan/zipper_metrics.hpp"
 #include "zipit/pipeline/pipeline.hpp"

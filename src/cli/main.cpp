@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <numeric>
 #include <unistd.h>
 
@@ -236,6 +237,7 @@ zipit::PipelineOptions pipeline_options(const zipit::cli::MakeArgs& a) {
   o.param.solver = a.solver == "slim" ? zipit::ParamSolver::slim : zipit::ParamSolver::newton;
   std::tie(o.unfold.bed_width, o.unfold.bed_height) = zipit::cli::parse_bed(a.bed);
   o.plan.seam_allowance = a.seam_allowance;
+  o.plan.model = fs::path(a.mesh).stem().string(); // the sheets' titles
   if (a.stop_after == "spiral") o.stop_after = zipit::PipelineStage::spiral;
   return o;
 }
@@ -271,6 +273,8 @@ json make_report(const zipit::cli::MakeArgs& a, const zipit::Mesh& mesh, const z
     report["ribbon"] = zipit::cli::ribbon_report(run);
     report["unfold"] = zipit::cli::unfold_report(run);
     report["zipper"] = zipit::cli::zipper_report(run);
+    report["sewability"] = zipit::cli::sewability_report(run.sewability);
+    report["plan"] = zipit::cli::plan_report(run.plan);
   }
   return report;
 }
@@ -329,6 +333,21 @@ void print_make_summary(const zipit::cli::MakeArgs& a, const zipit::PipelineResu
   std::cout << ", report.json\n";
 }
 
+// Any violation left is a warning, not a failure: the plan is still written (report.json lists
+// every one).
+void warn_unsewable(const zipit::Sewability& s) {
+  if (s.violations.empty()) return;
+  std::map<std::string, int> count;
+  for (const zipit::SewabilityViolation& v : s.violations) ++count[v.kind];
+  const zipit::SewabilityViolation& v = s.violations.front();
+  std::cerr << "zipit: warning: " << s.violations.size() << " sewability violations (";
+  bool first = true;
+  for (const auto& [kind, n] : count) std::cerr << (first ? "" : ", ") << n << " " << kind, first = false;
+  std::cerr << "), e.g. " << v.kind << " " << v.value << " mm < " << v.bound << " mm on P" << v.piece << ", sheet "
+            << v.sheet << " at (" << std::lround(v.position.x()) << ", " << std::lround(v.position.y())
+            << ") mm; see report.json's sewability\n";
+}
+
 int run_make(const zipit::cli::MakeArgs& a) {
   if ((a.auto_k > 0) == !a.labels.empty()) throw zipit::Error("make: give either --auto K or --labels FILE");
   if (a.out.empty()) throw zipit::Error("make: --out needs a folder name");
@@ -366,6 +385,7 @@ int run_make(const zipit::cli::MakeArgs& a) {
   write_json_file(out.file("report.json"), report);
   out.commit();
   if (!a.quiet) print_make_summary(a, run, whole_run, written);
+  if (whole_run) warn_unsewable(run.sewability);
   return 0;
 }
 

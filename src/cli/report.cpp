@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "zipit/mesh/topology.hpp"
+#include "zipit/plan/label_layout.hpp"
 #include "zipit/plan/zipper_metrics.hpp"
 
 namespace zipit::cli {
@@ -105,6 +106,47 @@ json zipper_report(const PipelineResult& run) {
               {"markers", run.plan.markers},
               {"marker_spacing_mm", spacing_mm},
               {"side_mismatch_mm", measure_zipper(run.ribbon, run.layout).side_mismatch}};
+}
+
+json plan_report(const CutPlan& plan) {
+  std::size_t labels = 0;
+  int label_label = 0, label_cut = 0;
+  for (const PlanSheet& sheet : plan.sheets) {
+    labels += sheet.labels.size();
+    const LabelCollisions c = count_label_collisions(sheet);
+    label_label += c.label_label;
+    label_cut += c.label_cut;
+  }
+  return json{{"sheets", plan.sheets.size()},
+              {"labels", labels},
+              {"labels_dropped", plan.labels_dropped},
+              {"label_collisions", label_label + label_cut},
+              {"labels_on_cut_lines", label_cut},
+              {"furniture_missing", plan.furniture_missing}};
+}
+
+json sewability_report(const Sewability& s) {
+  const SewabilityBounds& b = s.bounds;
+  json violations = json::array();
+  for (const SewabilityViolation& v : s.violations) {
+    violations.push_back({{"kind", v.kind},
+                          {"piece", v.piece},
+                          {"sheet", v.sheet},
+                          {"position", {v.position.x(), v.position.y()}},
+                          {"value_mm", v.value},
+                          {"bound_mm", v.bound}});
+  }
+  return json{{"bounds",
+               {{"min_turn_radius_mm", b.min_turn_radius},
+                {"turn_window_mm", b.turn_window},
+                {"end_guard_mm", b.end_guard},
+                {"min_self_distance_mm", b.min_self_distance},
+                {"self_neighbourhood_mm", b.self_neighbourhood},
+                {"tip_guard_mm", b.tip_guard},
+                {"sliver_widths", b.sliver_widths}}},
+              {"min_turn_radius_mm", s.min_turn_radius},
+              {"min_self_distance_mm", s.min_self_distance},
+              {"violations", violations}};
 }
 
 } // namespace zipit::cli

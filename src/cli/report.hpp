@@ -33,5 +33,9 @@ nlohmann::json spiral_report(const Spiral& spiral);
 nlohmann::json ribbon_report(const PipelineResult& run);
 nlohmann::json unfold_report(const PipelineResult& run);
 nlohmann::json zipper_report(const PipelineResult& run);
+/// The `plan` section: labels on the sheets, those left out for want of room, collisions.
+nlohmann::json plan_report(const CutPlan& plan);
+/// The `sewability` section: the bounds applied, the smallest measures, every violation.
+nlohmann::json sewability_report(const Sewability& s);
 
 } // namespace zipit::cli

@@ -62,6 +62,7 @@ void PipelineOptions::validate() const {
   param.validate();
   unfold.validate();
   plan.validate();
+  sewability.validate();
 }
 
 void scale_mesh(Mesh& mesh, double factor) {
@@ -155,7 +156,10 @@ PipelineResult run_pipeline(const Mesh& input, const PipelineOptions& o) {
     if (!run(PipelineStage::spiral, "spiral", [&] { spiral_stage(o, r); })) return;
     if (!run(PipelineStage::ribbon, "ribbon", [&] { ribbon_stage(r); })) return;
     if (!run(PipelineStage::unfold, "unfold", [&] { unfold_stage(o, r); })) return;
-    run(PipelineStage::plan, "plan", [&] { r.plan = make_cut_plan(r.ribbon, r.layout, o.plan); });
+    run(PipelineStage::plan, "plan", [&] {
+      r.plan = make_cut_plan(r.ribbon, r.layout, o.plan);
+      r.sewability = check_sewability(r.ribbon, r.layout, r.width_mm, o.sewability);
+    });
   }();
   r.seconds["total"] = seconds_since(t0);
   return r;

@@ -72,8 +72,10 @@ void check_points(const PlanPath& path, const std::string& name) {
 // ---- SVG ------------------------------------------------------------------------------------
 
 // "M x y L x y x y ... [Z]" with plan y flipped to SVG's downward y.
-void svg_path(std::ostream& out, const PlanPath& path, double height) {
-  out << "<path d=\"";
+void svg_path(std::ostream& out, const PlanPath& path, double height, const char* id = nullptr) {
+  out << "<path ";
+  if (id) out << "id=\"" << id << "\" ";
+  out << "d=\"";
   for (std::size_t k = 0; k < path.points.size(); ++k) {
     const Vector2d& p = path.points[k];
     out << (k == 0 ? "M" : k == 1 ? " L" : " ") << mm(p.x()) << " " << mm(height - p.y());
@@ -82,11 +84,13 @@ void svg_path(std::ostream& out, const PlanPath& path, double height) {
   out << "\"/>\n";
 }
 
-void svg_text(std::ostream& out, const PlanText& label, double height) {
+void svg_text(std::ostream& out, const PlanText& label, double height, const char* id = nullptr) {
   // Centred horizontally by text-anchor; vertically by putting the baseline half a capital
   // height below the position (dominant-baseline is not understood by every laser program).
   // SVG angles turn clockwise on screen, the plan's counter-clockwise: hence the minus.
-  out << "<text transform=\"translate(" << mm(label.position.x()) << " "
+  out << "<text ";
+  if (id) out << "id=\"" << id << "\" ";
+  out << "transform=\"translate(" << mm(label.position.x()) << " "
       << mm(height - label.position.y()) << ")";
   if (label.angle_deg != 0) out << " rotate(" << fixed(-label.angle_deg, 3) << ")";
   out << "\" y=\"" << mm(label.height_mm / 2) << "\" font-size=\""
@@ -279,13 +283,15 @@ void write_sheet_svg(std::ostream& out, const PlanSheet& sheet, const SheetSvgOp
       << " " << mm(h) << "\">\n";
   // Engraving first: a cutter that works in file order marks a piece before cutting it loose.
   svg_layer_open(out, "mark", mark_rgb, options.stroke_mm);
-  for (const PlanPath& path : sheet.marks) svg_path(out, path, h);
+  for (std::size_t i = 0; i < sheet.marks.size(); ++i) {
+    svg_path(out, sheet.marks[i], h, int(i) == sheet.scale_bar ? "scale-bar" : nullptr);
+  }
   bool any_text = false;
   for (const PlanText& t : sheet.labels) any_text = any_text || !t.text.empty();
   if (any_text) {
     out << "<g fill=\"" << mark_rgb << "\" stroke=\"none\" font-family=\"sans-serif\" text-anchor=\"middle\">\n";
-    for (const PlanText& t : sheet.labels) {
-      if (!t.text.empty()) svg_text(out, t, h);
+    for (std::size_t i = 0; i < sheet.labels.size(); ++i) {
+      if (!sheet.labels[i].text.empty()) svg_text(out, sheet.labels[i], h, int(i) == sheet.title ? "title" : nullptr);
     }
     out << "</g>\n";
   }

@@ -7,6 +7,8 @@
 #include <string>
 
 #include "zipit/mesh/detail/atomic_file.hpp"
+#include "zipit/plan/label_layout.hpp"
+#include "zipit/plan/sheet_furniture.hpp"
 
 #include "zipit/mesh/detail/stats.hpp"
 #include "zipit/mesh/error.hpp"
@@ -35,6 +37,12 @@ double reading_angle(const Eigen::Vector2d& d) {
   if (a > 90) a -= 180;
   if (a <= -90) a += 180;
   return a;
+}
+
+// An outline edge along the zipper: both ends copies of consecutive curve points on one side.
+bool is_zipper_edge(const Ribbon& ribbon, Vertex a, Vertex b) {
+  return ribbon.side(a) != RibbonSide::open && ribbon.side(a) == ribbon.side(b) &&
+         std::abs(ribbon.curve_point(a) - ribbon.curve_point(b)) == 1;
 }
 
 void tick(PlanSheet& sheet, const Eigen::Vector2d& at, const Eigen::Vector2d& inward, double length) {
@@ -104,20 +112,33 @@ void add_outline(PlanSheet& sheet, const FlatPiece& piece, const std::vector<Hal
   }
 }
 
+// Where a label along an outline edge may go: at `at` pushed `base` into the piece, then
+// further in and shifted along the edge either way, then at three quarters the size.
+std::vector<PlanText> along_edge(const Eigen::Vector2d& at, const Eigen::Vector2d& inward, const Eigen::Vector2d& d,
+                                 double base, double h, double angle, const std::string& text) {
+  std::vector<PlanText> out;
+  for (double scale : {1.0, 0.75}) {
+    const double th = scale * h;
+    for (double extra : {0.0, 0.9, 1.8, 3.0}) {
+      for (double shift : {0.0, 1.2, -1.2, 2.5, -2.5, 4.0, -4.0}) {
+        out.push_back({at + (base + extra * th) * inward + shift * th * d, th, angle, text});
+      }
+    }
+  }
+  return out;
+}
+
 // Zipper markers along the outline's zipper edges (each ribbon boundary edge is in one piece);
 // returns how many.
-int add_zipper_markers(PlanSheet& sheet, const Ribbon& ribbon, const FlatPiece& piece,
-                       const std::vector<Halfedge>& outline, const PlanOptions& o) {
+int add_zipper_markers(PlanSheet& sheet, std::vector<LabelRequest>& labels, const Ribbon& ribbon,
+                       const FlatPiece& piece, const std::vector<Halfedge>& outline, const PlanOptions& o) {
   int markers = 0;
   for (Halfedge h : outline) {
     const Vertex la = piece.mesh().source(h), lb = piece.mesh().target(h);
     const Vertex a = piece.ribbon_vertex(la), b = piece.ribbon_vertex(lb);
     const Eigen::Vector2d pa = piece.position(la), pb = piece.position(lb);
     const Eigen::Vector2d inward = left_normal(pb - pa); // the outline runs counter-clockwise
-    if (ribbon.side(a) == RibbonSide::open || ribbon.side(a) != ribbon.side(b) ||
-        std::abs(ribbon.curve_point(a) - ribbon.curve_point(b)) != 1) {
-      continue;
-    }
+    if (!is_zipper_edge(ribbon, a, b)) continue;
     const double sa = ribbon.arc_length(a), sb = ribbon.arc_length(b);
     const double s0 = std::min(sa, sb), s1 = std::max(sa, sb);
     if (!(s1 > s0)) continue;
@@ -127,48 +148,116 @@ int add_zipper_markers(PlanSheet& sheet, const Ribbon& ribbon, const FlatPiece& 
       const Eigen::Vector2d at = pa + t * (pb - pa);
       tick(sheet, at, inward, o.tick_mm);
       const Eigen::Vector2d d = (pb - pa).normalized();
-      sheet.labels.push_back({at + (o.tick_mm + 0.8 * o.text_mm) * inward, o.text_mm, reading_angle(d), std::to_string(k)});
+      labels.push_back({along_edge(at, inward, d, o.tick_mm + 0.8 * o.text_mm, o.text_mm, reading_angle(d),
+                                   std::to_string(k))});
       ++markers;
     }
   }
   return markers;
 }
 
-// The start, curve point 0's left copy, if it is on this piece; returns how many markers.
-int add_start(PlanSheet& sheet, const Ribbon& ribbon, const FlatPiece& piece, const std::vector<Halfedge>& outline,
-              const PlanOptions& o) {
+// "tape A" / "tape B" once on every run of zipper edges of one side longer than two markers'
+// spacing... or the whole run when shorter: which tape that edge is sewn to (A: the curve's
+// left side, B: its right).
+void add_tape_names(std::vector<LabelRequest>& labels, const Ribbon& ribbon, const FlatPiece& piece,
+                    const std::vector<Halfedge>& outline, const PlanOptions& o) {
+  const std::size_t m = outline.size();
+  auto side_of = [&](std::size_t i) {
+    const Vertex a = piece.ribbon_vertex(piece.mesh().source(outline[i % m]));
+    const Vertex b = piece.ribbon_vertex(piece.mesh().target(outline[i % m]));
+    return is_zipper_edge(ribbon, a, b) ? int(ribbon.side(a)) : 0;
+  };
+  std::size_t start = 0;
+  while (start < m && side_of(start) == side_of(start + m - 1)) ++start;
+  if (start == m) start = 0;
+  for (std::size_t k = 0; k < m;) {
+    const int side = side_of(start + k);
+    std::size_t len = 1;
+    while (k + len < m && side_of(start + k + len) == side) ++len;
+    if (side != 0) {
+      // Candidates from the run's middle outwards.
+      LabelRequest r;
+      for (std::size_t step = 0; 2 * step < len; step += std::max<std::size_t>(1, len / 16)) {
+        for (long sign : {1L, -1L}) {
+          const std::size_t e = start + k + len / 2 + std::size_t(sign * long(step) + long(len)) - len;
+          const Halfedge h = outline[e % m];
+          const Eigen::Vector2d pa = piece.position(piece.mesh().source(h)), pb = piece.position(piece.mesh().target(h));
+          if ((pb - pa).norm() <= 0) continue;
+          const Eigen::Vector2d d = (pb - pa).normalized();
+          const std::vector<PlanText> c =
+              along_edge(0.5 * (pa + pb), left_normal(d), d, 0.9 * o.text_mm, 0.8 * o.text_mm, reading_angle(d),
+                         side == int(RibbonSide::left) ? "tape A" : "tape B");
+          r.candidates.insert(r.candidates.end(), c.begin(), c.end());
+        }
+      }
+      labels.push_back(r);
+    }
+    k += len;
+  }
+}
+
+// START and END on both copies of the curve's first and last point, where they are on this
+// piece: "START A" on tape A's edge, "START B" on tape B's; returns how many markers.
+int add_ends(PlanSheet& sheet, std::vector<LabelRequest>& labels, const Ribbon& ribbon, const FlatPiece& piece,
+             const std::vector<Halfedge>& outline, int last_point, const PlanOptions& o) {
   int markers = 0;
   const std::size_t m = outline.size();
   for (std::size_t i = 0; i < m; ++i) {
     const Vertex lv = piece.mesh().source(outline[i]);
     const Vertex v = piece.ribbon_vertex(lv);
-    if (ribbon.curve_point(v) != 0 || ribbon.side(v) != RibbonSide::left) continue;
+    const int cp = ribbon.curve_point(v);
+    if ((cp != 0 && cp != last_point) || ribbon.side(v) == RibbonSide::open) continue;
     const Eigen::Vector2d at = piece.position(lv);
     const Eigen::Vector2d next = piece.position(piece.mesh().target(outline[i]));
     const Eigen::Vector2d prev = piece.position(piece.mesh().source(outline[(i + m - 1) % m]));
-    const Eigen::Vector2d inward = (left_normal(next - at) + left_normal(at - prev)).normalized();
+    // Into the piece: along the corner's bisector where it is a corner (the zipper's ends are
+    // sharp tips), along the normals where the outline runs straight on.
+    const Eigen::Vector2d bisector = (next - at).normalized() + (prev - at).normalized();
+    const Eigen::Vector2d normals = (left_normal(next - at) + left_normal(at - prev)).normalized();
+    Eigen::Vector2d inward = bisector.norm() > 0.5 ? Eigen::Vector2d(bisector.normalized()) : normals;
+    if (inward.dot(normals) < 0) inward = -inward; // a concave corner
     tick(sheet, at, inward, 2 * o.tick_mm);
-    sheet.labels.push_back({at + (2 * o.tick_mm + o.text_mm) * inward, o.text_mm, 0, "START"});
+    const std::string text = std::string(cp == 0 ? "START " : "END ") + (ribbon.side(v) == RibbonSide::left ? "A" : "B");
+    const Eigen::Vector2d d(inward.y(), -inward.x());
+    // Upright near the point, then along the bisector further into a tapering tip; outside the
+    // piece next to the point only if it has no room.
+    LabelRequest r{along_edge(at, inward, d, 2 * o.tick_mm + o.text_mm, o.text_mm, 0, text)};
+    for (double scale : {1.0, 0.75}) {
+      for (double dist = 2 * o.tick_mm + 2 * o.text_mm; dist < 40 * o.text_mm; dist += o.text_mm) {
+        r.candidates.push_back({at + dist * inward, scale * o.text_mm, reading_angle(inward), text});
+      }
+    }
+    r.within_count = r.candidates.size();
+    const std::vector<PlanText> out = along_edge(at, -inward, d, o.text_mm, o.text_mm, 0, text);
+    r.candidates.insert(r.candidates.end(), out.begin(), out.end());
+    labels.push_back(r);
     ++markers;
   }
   return markers;
 }
 
-// The piece's number, in its largest triangle.
-void add_piece_number(PlanSheet& sheet, const FlatPiece& piece, std::size_t number, const PlanOptions& o) {
-  double best = -1;
-  Eigen::Vector2d centre = piece.position(*piece.mesh().vertices().begin());
+// The piece's number, in one of its largest triangles.
+LabelRequest piece_number(const FlatPiece& piece, std::size_t number, const PlanOptions& o) {
+  std::vector<std::pair<double, Eigen::Vector2d>> spots;
   for (Face f : piece.mesh().faces()) {
     const auto t = piece.corners(f);
     const Eigen::Vector2d a = piece.position(t[0]), b = piece.position(t[1]), c = piece.position(t[2]);
     const double area = std::abs((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
-    if (area > best) best = area, centre = (a + b + c) / 3;
+    spots.push_back({-area, (a + b + c) / 3});
   }
-  sheet.labels.push_back({centre, o.text_mm, 0, "P" + std::to_string(number)});
+  std::stable_sort(spots.begin(), spots.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  LabelRequest r;
+  for (double scale : {1.25, 1.0, 0.75}) {
+    for (std::size_t i = 0; i < spots.size() && i < 60; ++i) {
+      r.candidates.push_back({spots[i].second, scale * o.text_mm, 0, "P" + std::to_string(number)});
+    }
+  }
+  return r;
 }
 
 // Matching marks "Cn" on both sides of cut n.
-void add_cut_marks(CutPlan& plan, const Layout& layout, const PlanOptions& o) {
+void add_cut_marks(CutPlan& plan, std::vector<std::vector<LabelRequest>>& labels, const Layout& layout,
+                   const std::vector<int>& outline_of, const PlanOptions& o) {
   for (std::size_t ci = 0; ci < layout.cuts.size(); ++ci) {
     const PieceCut& cut = layout.cuts[ci];
     for (int pid : {cut.piece_a, cut.piece_b}) {
@@ -185,8 +274,9 @@ void add_cut_marks(CutPlan& plan, const Layout& layout, const PlanOptions& o) {
       const Eigen::Vector2d mid = 0.5 * (pa + pb);
       tick(sheet, mid, inward, o.tick_mm);
       const Eigen::Vector2d d = (pb - pa).normalized();
-      sheet.labels.push_back({mid + (o.tick_mm + 0.8 * o.text_mm) * inward, o.text_mm, reading_angle(d),
-                              "C" + std::to_string(ci + 1)});
+      labels[std::size_t(piece.sheet)].push_back(
+          {along_edge(mid, inward, d, o.tick_mm + 0.8 * o.text_mm, o.text_mm, reading_angle(d), "C" + std::to_string(ci + 1)),
+           false, outline_of[std::size_t(pid)]});
     }
   }
 }
@@ -203,16 +293,45 @@ CutPlan make_cut_plan(const Ribbon& ribbon, const Layout& layout, const PlanOpti
   }
   plan.zipper_length = zipper_length(ribbon);
   plan.marker_spacing = o.marker_spacing;
+  int last_point = 0;
+  for (Vertex v : ribbon.mesh().vertices()) last_point = std::max(last_point, ribbon.curve_point(v));
+  // Lines first, then the words, by priority: a label is placed where it meets no line and no
+  // label placed before it.
+  std::vector<int> outline_of(layout.pieces.size(), -1); // each piece's index in its sheet's cut
+  std::vector<std::vector<LabelRequest>> ends(plan.sheets.size()), numbers(plan.sheets.size()),
+      cuts(plan.sheets.size()), markers(plan.sheets.size()), tapes(plan.sheets.size());
   for (std::size_t pi = 0; pi < layout.pieces.size(); ++pi) {
     const FlatPiece& piece = layout.pieces[pi];
-    PlanSheet& sheet = plan.sheets[std::size_t(piece.sheet)];
+    const std::size_t si = std::size_t(piece.sheet);
+    PlanSheet& sheet = plan.sheets[si];
     const std::vector<Halfedge> outline = piece.outline();
     add_outline(sheet, piece, outline, o);
-    plan.markers += add_zipper_markers(sheet, ribbon, piece, outline, o);
-    plan.markers += add_start(sheet, ribbon, piece, outline, o);
-    add_piece_number(sheet, piece, pi + 1, o);
+    const int within = int(sheet.cut.size()) - 1;
+    outline_of[pi] = within;
+    const std::size_t first_marker = markers[si].size(), first_end = ends[si].size(), first_tape = tapes[si].size();
+    plan.markers += add_zipper_markers(sheet, markers[si], ribbon, piece, outline, o);
+    plan.markers += add_ends(sheet, ends[si], ribbon, piece, outline, last_point, o);
+    add_tape_names(tapes[si], ribbon, piece, outline, o);
+    numbers[si].push_back(piece_number(piece, pi + 1, o));
+    numbers[si].back().within = within;
+    for (auto [group, first] : {std::pair{&markers[si], first_marker}, {&ends[si], first_end}, {&tapes[si], first_tape}}) {
+      for (std::size_t k = first; k < group->size(); ++k) (*group)[k].within = within;
+    }
   }
-  add_cut_marks(plan, layout, o);
+  add_cut_marks(plan, cuts, layout, outline_of, o);
+  for (std::size_t si = 0; si < plan.sheets.size(); ++si) {
+    PlanSheet& sheet = plan.sheets[si];
+    SheetFurniture f;
+    f.model = o.model;
+    f.sheet = int(si) + 1;
+    f.sheets = int(plan.sheets.size());
+    f.marker_spacing = o.marker_spacing;
+    f.text_mm = o.text_mm;
+    plan.furniture_missing += add_sheet_furniture(sheet, f);
+    for (auto* group : {&ends[si], &numbers[si], &cuts[si], &markers[si], &tapes[si]}) {
+      plan.labels_dropped += place_labels(sheet, *group);
+    }
+  }
   for (const PlanSheet& s : plan.sheets) validate(s);
   return plan;
 }

@@ -9,6 +9,7 @@
 #include "zipit/atlas/cylinder_atlas.hpp"
 #include "zipit/decompose/decomposition.hpp"
 #include "zipit/plan/fabrication.hpp"
+#include "zipit/plan/sewability.hpp"
 #include "zipit/param/parameterization.hpp"
 #include "zipit/pipeline/budget.hpp"
 #include "zipit/ribbon/ribbon.hpp"
@@ -34,6 +35,7 @@ struct PipelineOptions {
   ParamOptions param;
   UnfoldOptions unfold;
   PlanOptions plan;
+  SewabilityBounds sewability; ///< what check_sewability() holds the flat pieces to
   /// Bounds on the work, checked before the heavy stages (budget.hpp).
   WorkLimits limits;
   /// The last stage to run; the result's later fields stay empty (`zipit make --stop-after`).
@@ -60,6 +62,7 @@ struct PipelineResult {
   RibbonMetrics ribbon_metrics;
   Layout layout;
   CutPlan plan;
+  Sewability sewability;   ///< the flat pieces checked against PipelineOptions::sewability
   std::map<std::string, double> seconds; ///< per stage, and "total"
 };
 

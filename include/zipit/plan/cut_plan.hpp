@@ -38,6 +38,9 @@ struct PlanSheet {
   std::vector<PlanPath> cut;    ///< outlines the laser cuts through (closed)
   std::vector<PlanPath> marks;  ///< engraved lines: zipper ticks, ruling-cut marks, sewing lines
   std::vector<PlanText> labels; ///< engraved text: marker numbers, piece numbers, "START"
+  /// The sheet's title among labels and its 100 mm scale bar among marks (-1: none); the SVG
+  /// writer gives them the ids "title" and "scale-bar".
+  int title = -1, scale_bar = -1;
 };
 
 /// Throws zipit::Error naming the element when the sheet cannot be written as it is: a width or
@@ -64,6 +67,7 @@ struct SheetSvgOptions {
 ///   `<g id="mark">`  engraved lines (`<path>`, stroke #0000ff) and labels (`<text>`, fill
 ///                    #0000ff, font-size chosen so capitals and digits are height_mm tall, centred
 ///                    on the position, rotated counter-clockwise by angle_deg as seen on the sheet)
+///                    (the title and the scale bar, if any, carry id="title" / id="scale-bar")
 ///   `<g id="cut">`   one `<path>` per outline, closed with Z, stroke #ff0000, fill none
 /// (both also tagged as Inkscape layers). Coordinates are rounded to 0.001 mm. Throws
 /// zipit::Error for an invalid sheet or options.

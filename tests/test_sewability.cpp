@@ -1,0 +1,109 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "option_checks.hpp"
+#include "ribbon_support.hpp"
+#include "zipit/plan/sewability.hpp"
+
+using namespace zipit;
+using Eigen::Vector2d;
+
+namespace {
+
+// An arc of `radius` over `angle` radians, a point every `step` mm.
+std::vector<Vector2d> arc(double radius, double angle, double step) {
+  std::vector<Vector2d> p;
+  const int n = int(std::ceil(radius * angle / step));
+  for (int i = 0; i <= n; ++i) {
+    const double a = angle * i / n;
+    p.emplace_back(radius * std::cos(a), radius * std::sin(a));
+  }
+  return p;
+}
+
+// A straight line 40 mm long, a point every 0.5 mm, with a V-notch `depth` deep and 1 mm wide in
+// its middle.
+std::vector<Vector2d> notched_line(double depth) {
+  std::vector<Vector2d> p;
+  for (int i = 0; i <= 80; ++i) p.emplace_back(0.5 * i, i == 40 ? -depth : 0.0);
+  return p;
+}
+
+double smallest(const std::vector<double>& v) {
+  double m = HUGE_VAL;
+  for (double x : v) m = std::min(m, x);
+  return m;
+}
+
+// A closed hairpin: two legs 60 mm long, `gap` mm apart, 10 mm wide each, joined at one end.
+std::vector<Vector2d> hairpin(double gap) {
+  const double w = 10, l = 60;
+  return {{0, 0}, {l, 0}, {l, 2 * w + gap}, {0, 2 * w + gap}, {0, w + gap}, {l - w, w + gap}, {l - w, w}, {0, w}};
+}
+
+} // namespace
+
+TEST_CASE("sewability: a smooth arc is measured at its radius, densely or coarsely sampled", "[sewability]") {
+  for (double step : {0.05, 0.5, 4.0}) {
+    INFO("step " << step);
+    const std::vector<Vector2d> p = arc(30, 2.0, step);
+    CHECK(smallest(turn_radii(p, 1, 0)) == Approx(30).epsilon(0.01));
+    CHECK(tight_turns(p, 1, 0, 25, 5).empty());
+    CHECK(tight_turns(p, 1, 0, 35, 5).size() == 1); // every vertex is too tight: one report per 5 mm
+  }
+}
+
+TEST_CASE("sewability: a V-notch is a tight turn where it is, a straight line is none", "[sewability]") {
+  CHECK(tight_turns(notched_line(0), 1, 0, 5, 5).empty());
+  for (double depth : {0.3, 1.0, 3.0}) {
+    INFO("depth " << depth);
+    const std::vector<TightTurn> turns = tight_turns(notched_line(depth), 1, 0, 5, 5);
+    REQUIRE(!turns.empty());
+    CHECK(turns.front().vertex == 40);
+    CHECK(turns.front().radius < 2);
+  }
+  // Within the guard of the ends a turn is not measured.
+  CHECK(tight_turns(notched_line(1), 1, 25, 5, 5).empty());
+}
+
+TEST_CASE("sewability: an outline that comes back close to itself is found, a wide one is not", "[sewability]") {
+  const std::vector<SelfApproach> close = self_approaches(hairpin(0.5), 2, 10);
+  REQUIRE(!close.empty());
+  for (const SelfApproach& a : close) { // all along the slot between the legs
+    CHECK(a.distance == Approx(0.5));
+    CHECK(a.position.y() == Approx(10.25));
+  }
+  CHECK(self_approaches(hairpin(3), 2, 10).empty());
+  // A rectangle's corners are neighbours along it, not approaches.
+  CHECK(self_approaches({{0, 0}, {100, 0}, {100, 10}, {0, 10}}, 2, 10).empty());
+  // An exemption (the zipper's pairing) excuses the pair.
+  CHECK(self_approaches(hairpin(0.5), 2, 10, [](std::size_t, std::size_t) { return true; }).empty());
+}
+
+TEST_CASE("sewability: a wide strip passes, a short stub is a sliver", "[sewability]") {
+  auto strip = [](int n) {
+    RibbonBoundary b = test::strip_boundary(
+        n, [](int i) { return Eigen::Vector3d(10 * i, 0, 0); }, [](int i) { return Eigen::Vector3d(10 * i, 10, 0); });
+    for (RibbonVertex& v : b.cycle) v.arc_length *= 10;
+    return triangulate_ribbon(b);
+  };
+  const Ribbon long_strip = strip(31), stub = strip(2);
+  const Sewability ok = check_sewability(long_strip, unfold(long_strip), 10);
+  CHECK(ok.violations.empty());
+  CHECK(ok.bounds.min_turn_radius == Approx(2.5)); // 0.25 of the width by default
+  const Sewability bad = check_sewability(stub, unfold(stub), 10);
+  REQUIRE(bad.violations.size() == 1);
+  CHECK(bad.violations[0].kind == "sliver");
+  CHECK(bad.violations[0].piece == 1);
+  CHECK(bad.violations[0].value == Approx(10)); // 10 mm of zipper < 2 widths
+}
+
+TEST_CASE("sewability: bad bounds are named by their field", "[sewability]") {
+  test::check_rejected<SewabilityBounds>({
+      {[](SewabilityBounds& b) { b.min_turn_radius = -1; }, "sewability.min_turn_radius"},
+      {[](SewabilityBounds& b) { b.turn_window = 0; }, "sewability.turn_window"},
+      {[](SewabilityBounds& b) { b.min_self_distance = std::nan(""); }, "sewability.min_self_distance"},
+      {[](SewabilityBounds& b) { b.sliver_widths = -2; }, "sewability.sliver_widths"},
+  });
+}
