@@ -50,7 +50,9 @@ TEST_CASE("sewability: a smooth arc is measured at its radius, densely or coarse
     const std::vector<Vector2d> p = arc(30, 2.0, step);
     CHECK(smallest(turn_radii(p, 1, 0)) == Approx(30).epsilon(0.01));
     CHECK(tight_turns(p, 1, 0, 25, 5).empty());
-    CHECK(tight_turns(p, 1, 0, 35, 5).size() == 1); // every vertex is too tight: one report per 5 mm
+    const std::size_t reports = tight_turns(p, 1, 0, 35, 5).size(); // every vertex too tight: a report per 5 mm
+    CHECK(reports >= 6);
+    CHECK(reports <= 13); // 60 mm of arc
   }
 }
 

@@ -128,6 +128,17 @@ std::vector<PlanText> along_edge(const Eigen::Vector2d& at, const Eigen::Vector2
   return out;
 }
 
+// Last-resort places around `at` (rings of 12 directions), for a label that must be somewhere
+// near its point even where its piece has no room for it.
+void add_ring(std::vector<PlanText>& out, const Eigen::Vector2d& at, double h, const std::string& text) {
+  for (double r : {2.0, 3.5, 5.0, 7.0, 9.0}) {
+    for (int k = 0; k < 12; ++k) {
+      const double a = k * M_PI / 6;
+      out.push_back({at + r * h * Eigen::Vector2d(std::cos(a), std::sin(a)), h, 0, text});
+    }
+  }
+}
+
 // Zipper markers along the outline's zipper edges (each ribbon boundary edge is in one piece);
 // returns how many.
 int add_zipper_markers(PlanSheet& sheet, std::vector<LabelRequest>& labels, const Ribbon& ribbon,
@@ -230,6 +241,7 @@ int add_ends(PlanSheet& sheet, std::vector<LabelRequest>& labels, const Ribbon& 
     r.within_count = r.candidates.size();
     const std::vector<PlanText> out = along_edge(at, -inward, d, o.text_mm, o.text_mm, 0, text);
     r.candidates.insert(r.candidates.end(), out.begin(), out.end());
+    add_ring(r.candidates, at, o.text_mm, text);
     labels.push_back(r);
     ++markers;
   }
@@ -252,6 +264,9 @@ LabelRequest piece_number(const FlatPiece& piece, std::size_t number, const Plan
       r.candidates.push_back({spots[i].second, scale * o.text_mm, 0, "P" + std::to_string(number)});
     }
   }
+  // A piece too narrow for its number has it written beside it.
+  r.within_count = r.candidates.size();
+  if (!spots.empty()) add_ring(r.candidates, spots.front().second, o.text_mm, "P" + std::to_string(number));
   return r;
 }
 
