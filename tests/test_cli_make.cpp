@@ -372,7 +372,10 @@ namespace {
 // Every file of the contract, one SVG/DXF pair per sheet, nothing else, no staging folder left.
 void check_files() {
   const MakeRun& r = good_run();
-  CHECK(r.run.err.empty()); // --quiet: no progress, no summary, nothing on stderr
+  // --quiet: no progress, no summary; only the sewability warning, when there are violations.
+  const bool violations = !r.report["sewability"]["violations"].empty();
+  CHECK(r.run.err.empty() == !violations);
+  if (violations) CHECK(r.run.err.rfind("zipit: warning: ", 0) == 0);
   const int sheets = r.report["unfold"]["sheets"].get<int>();
   REQUIRE(sheets >= 1);
   const std::vector<std::string> svgs = sheet_files(r.out, "svg"), dxfs = sheet_files(r.out, "dxf");
@@ -605,7 +608,12 @@ void check_markers() {
     CHECK(long(words.size()) == 4 + pieces + cuts); // nothing else is written on the sheets
     // One tick per numbered marker and for START and END, one on each side of every cut, and
     // the scale bar's line and end ticks on every sheet.
-    CHECK(long(ticks) == r.report["zipper"]["markers"].get<long>() + 2 * cuts + 3 * long(sheets));
+    long scale_bars = 0;
+    for (const std::string& f : sheet_files(r.out, "svg")) {
+      scale_bars += test::read_text(r.out / f).find("id=\"scale-bar\"") != std::string::npos;
+    }
+    // (the scale bar's own line carries an id, which this reader skips: its two end ticks count)
+    CHECK(long(ticks) == r.report["zipper"]["markers"].get<long>() + 2 * cuts + 2 * scale_bars);
   }
   CHECK(closed_marks == 0); // no sewing lines without a seam allowance
   CHECK(r.report["zipper"]["markers"] == 2 * n + 4);

@@ -159,8 +159,11 @@ int add_zipper_markers(PlanSheet& sheet, std::vector<LabelRequest>& labels, cons
       const Eigen::Vector2d at = pa + t * (pb - pa);
       tick(sheet, at, inward, o.tick_mm);
       const Eigen::Vector2d d = (pb - pa).normalized();
-      labels.push_back({along_edge(at, inward, d, o.tick_mm + 0.8 * o.text_mm, o.text_mm, reading_angle(d),
-                                   std::to_string(k))});
+      LabelRequest r{along_edge(at, inward, d, o.tick_mm + 0.8 * o.text_mm, o.text_mm, reading_angle(d),
+                                std::to_string(k))};
+      r.within_count = r.candidates.size(); // crowded: beside the tick rather than not at all
+      add_ring(r.candidates, at, 0.75 * o.text_mm, std::to_string(k));
+      labels.push_back(r);
       ++markers;
     }
   }
@@ -289,9 +292,12 @@ void add_cut_marks(CutPlan& plan, std::vector<std::vector<LabelRequest>>& labels
       const Eigen::Vector2d mid = 0.5 * (pa + pb);
       tick(sheet, mid, inward, o.tick_mm);
       const Eigen::Vector2d d = (pb - pa).normalized();
-      labels[std::size_t(piece.sheet)].push_back(
-          {along_edge(mid, inward, d, o.tick_mm + 0.8 * o.text_mm, o.text_mm, reading_angle(d), "C" + std::to_string(ci + 1)),
-           false, outline_of[std::size_t(pid)]});
+      LabelRequest r{along_edge(mid, inward, d, o.tick_mm + 0.8 * o.text_mm, o.text_mm, reading_angle(d),
+                                "C" + std::to_string(ci + 1)),
+                     false, outline_of[std::size_t(pid)]};
+      r.within_count = r.candidates.size();
+      add_ring(r.candidates, mid, 0.75 * o.text_mm, "C" + std::to_string(ci + 1));
+      labels[std::size_t(piece.sheet)].push_back(r);
     }
   }
 }

@@ -142,7 +142,7 @@ int add_sheet_furniture(PlanSheet& sheet, const SheetFurniture& f) {
       "red: cut through - blue: engrave",
       "1, 2, 3 ...: zipper marks, one every " + whole(f.marker_spacing) + " mm",
       "tape A / tape B: sew this edge to that zipper tape",
-      "mark k of tape A zips to mark k of tape B",
+      "zipping: mark k of tape A meets mark k of tape B",
       "START / END: ends of the zipper, on both tapes",
       "Pn: piece n - Cn: sew to the other edge Cn"};
   auto line_at = [&](const std::string& text, double y) {
