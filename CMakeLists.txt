@@ -60,7 +60,8 @@ zipit_module(unfold DEPENDS zipit::ribbon SOURCES
 # plan's pictures share the decomposition's colours and SVG text helpers.
 zipit_module(plan DEPENDS zipit::unfold zipit::decompose SOURCES
   src/plan/param_view.cpp src/plan/cut_plan.cpp src/plan/preview.cpp src/plan/fabrication.cpp
-  src/plan/zipper_metrics.cpp src/plan/sewing_guide.cpp src/plan/tape_strip.cpp)
+  src/plan/zipper_metrics.cpp src/plan/sewing_guide.cpp src/plan/tape_strip.cpp src/plan/sewability.cpp
+  src/plan/label_layout.cpp src/plan/sheet_furniture.cpp)
 
 # plans.pdf (zipit::pdf) needs cairo; without it zipit builds, and `make` writes no PDF.
 option(ZIPIT_WITH_PDF "Build zipit::pdf (plans.pdf) when cairo is found" ON)

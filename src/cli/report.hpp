@@ -33,6 +33,10 @@ nlohmann::json spiral_report(const Spiral& spiral);
 nlohmann::json ribbon_report(const PipelineResult& run);
 nlohmann::json unfold_report(const PipelineResult& run);
 nlohmann::json zipper_report(const PipelineResult& run);
+/// The `plan` section: labels on the sheets, those left out for want of room, collisions.
+nlohmann::json plan_report(const CutPlan& plan);
+/// The `sewability` section: the bounds applied, the smallest measures, every violation.
+nlohmann::json sewability_report(const Sewability& s);
 
 /// "pieces": per flat piece (numbered from 1 like the plan's "Pn") its sheet (from 1), position
 /// (lower left of its box on the sheet, mm), size_mm, rotation (degrees from its unfolding frame),
