@@ -1,12 +1,19 @@
-// libFuzzer harness: zipit's command-line option parsing (CLI11 plus zipit's own --bed and
-// list parsing) on arbitrary argument vectors: a parse error or zipit::Error, never a crash.
+// libFuzzer harness: zipit's command-line option parsing (CLI11 plus zipit's own --bed,
+// --simplify and list parsing) on arbitrary argument vectors, then the library's range checks
+// on `make`'s values (detail::check_option_ranges, as PipelineOptions::validate() runs them):
+// a parse error, zipit::Error or OptionError, never a crash, and every accepted value finite.
 #include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include <cmath>
+#include <cstdlib>
+
+#include "../src/cli/make_options.hpp"
 #include "../src/cli/options.hpp"
 #include "zipit/mesh/error.hpp"
+#include "zipit/pipeline/detail/option_ranges.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   // Arguments are separated by NUL bytes.
@@ -29,7 +36,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   zipit::cli::add_options(app, options);
   try {
     app.parse(int(argv.size()), argv.data());
-    if (*options.make_cmd) zipit::cli::parse_bed(options.make_args.bed);
+    if (*options.make_cmd) {
+      const zipit::PipelineOptions o = zipit::cli::pipeline_options(options.make_args);
+      zipit::detail::check_option_ranges(o);
+      // What passed the checks is what the stages may rely on.
+      bool finite = std::isfinite(o.size_mm) && std::isfinite(o.width_mm) && std::isfinite(o.unfold.bed_width) &&
+                    std::isfinite(o.unfold.bed_height) && std::isfinite(o.plan.seam_allowance);
+      for (double w : o.spiral.windings) finite = finite && std::isfinite(w);
+      if (!finite) std::abort();
+    }
   } catch (const CLI::Error&) {
   } catch (const zipit::Error&) {
   }

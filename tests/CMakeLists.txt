@@ -31,6 +31,8 @@ add_executable(zipit_tests
   test_threads.cpp
   test_pipeline.cpp
   test_budget.cpp
+  test_simplify.cpp
+  test_option_sweep.cpp
   test_allocator.cpp
   test_openmp_inline.cpp
 )

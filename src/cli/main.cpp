@@ -15,6 +15,7 @@
 
 #include "decompose_outputs.hpp"
 #include "interrupt.hpp"
+#include "make_options.hpp"
 #include "options.hpp"
 #include "report.hpp"
 #include "staged_output.hpp"
@@ -222,24 +223,6 @@ std::string sheet_name(int k, int sheets, const char* ext) {
   return "sheet-" + std::string(digits - std::min(digits, number.size()), '0') + number + "." + ext;
 }
 
-// The library's options for `zipit make`'s arguments; the values are checked by the library's
-// validate() (its messages are mapped onto the flags by report_option_error()).
-zipit::PipelineOptions pipeline_options(const zipit::cli::MakeArgs& a) {
-  zipit::PipelineOptions o;
-  o.size_mm = a.size;
-  o.width_mm = a.width;
-  o.auto_k = a.auto_k;
-  o.spiral.order = a.order;
-  o.spiral.windings = a.windings;
-  o.spiral.passing = a.passing;
-  o.spiral.heights = a.heights == "surface" ? zipit::SpiralHeights::surface : zipit::SpiralHeights::parameter;
-  o.param.solver = a.solver == "slim" ? zipit::ParamSolver::slim : zipit::ParamSolver::newton;
-  std::tie(o.unfold.bed_width, o.unfold.bed_height) = zipit::cli::parse_bed(a.bed);
-  o.plan.seam_allowance = a.seam_allowance;
-  if (a.stop_after == "spiral") o.stop_after = zipit::PipelineStage::spiral;
-  return o;
-}
-
 // The stage and Newton iterations on stderr while `make` runs, when stderr is a terminal.
 void show_progress(zipit::PipelineOptions& o) {
   o.stage_started = [](const std::string& stage) {
@@ -263,6 +246,12 @@ json make_report(const zipit::cli::MakeArgs& a, const zipit::Mesh& mesh, const z
   report["input"] = zipit::cli::input_report(mesh);
   report["input"]["file"] = fs::path(a.mesh).filename().string();
   report["input"]["scale_mm_per_unit"] = run.scale;
+  if (run.simplified.faces_after != run.simplified.faces_before) {
+    report["input"]["simplified"] = {{"from_faces", run.simplified.faces_before},
+                                     {"to_faces", run.simplified.faces_after},
+                                     {"seconds", run.simplified.seconds},
+                                     {"note", run.simplified.note}};
+  }
   report["decomposition"] = zipit::cli::decomposition_report(run.decomposition, run.spiral.order);
   report["param"] = zipit::cli::param_report(run.param);
   report["spiral"] = zipit::cli::spiral_report(run.spiral);
@@ -313,6 +302,7 @@ void print_make_summary(const zipit::cli::MakeArgs& a, const zipit::PipelineResu
                         const std::vector<std::string>& written) {
   std::cout << a.mesh << ": " << run.decomposition.cylinders.size() << " cylinders, ribbon width "
             << run.width_mm << " mm\n";
+  if (!run.simplified.note.empty()) std::cout << "  note      " << run.simplified.note << "\n";
   std::cout << "  zipper    " << run.spiral.length / 1000 << " m";
   if (whole_run) {
     std::cout << ", " << run.plan.markers << " markers every " << run.plan.marker_spacing << " mm\n"
@@ -332,7 +322,7 @@ void print_make_summary(const zipit::cli::MakeArgs& a, const zipit::PipelineResu
 int run_make(const zipit::cli::MakeArgs& a) {
   if ((a.auto_k > 0) == !a.labels.empty()) throw zipit::Error("make: give either --auto K or --labels FILE");
   if (a.out.empty()) throw zipit::Error("make: --out needs a folder name");
-  zipit::PipelineOptions o = pipeline_options(a);
+  zipit::PipelineOptions o = zipit::cli::pipeline_options(a);
   zipit::cli::parse_up(a.up); // a bad --up fails now, not after the pipeline
   const auto start = std::chrono::steady_clock::now();
   const zipit::Mesh mesh = zipit::read_mesh(a.mesh).mesh;

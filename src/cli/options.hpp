@@ -78,6 +78,8 @@ inline std::string flag_for_option(const std::string& option) {
       {"unfold.bed_width", "--bed"},
       {"unfold.bed_height", "--bed"},
       {"plan.seam_allowance", "--seam-allowance"},
+      {"simplify", "--simplify"},
+      {"simplify_faces", "--simplify"},
   };
   for (const auto& [name, flag] : flags) {
     if (option == name) return flag;
@@ -95,6 +97,7 @@ struct MakeArgs {
   std::vector<double> windings, passing;
   bool quiet = false;
   std::string heights = "parameter";
+  std::string simplify = "auto"; // auto, off or a face count (parse_simplify)
 };
 
 struct Options {
@@ -167,6 +170,9 @@ inline void add_options(CLI::App& app, Options& o) {
       ->check(CLI::IsMember({"parameter", "surface"}));
   o.make_cmd->add_option("--bed", o.make_args.bed, "laser bed WIDTHxHEIGHT in mm (default 600x400)");
   o.make_cmd->add_option("--seam-allowance", o.make_args.seam_allowance, "mm added around every outline (default 0)");
+  o.make_cmd->add_option("--simplify", o.make_args.simplify,
+                         "auto (default: a mesh far finer than the ribbon needs is simplified, with a note), "
+                         "off, or a face count to simplify to");
   o.make_cmd->add_option("--solver", o.make_args.solver, "newton (default) or slim")->check(CLI::IsMember({"newton", "slim"}));
   o.make_cmd->add_option("--up", o.make_args.up, "the model's up axis in preview.svg: x, y, z (default), -x, -y, -z");
   o.make_cmd->add_option("--stop-after", o.make_args.stop_after, "spiral: write only the curve (spiral.obj, spiral.svg)")

@@ -70,6 +70,12 @@ void WorkLimits::validate() const {
   positive(max_auto_k, "max_auto_k");
   positive(faces_per_auto_cylinder, "faces_per_auto_cylinder");
   positive(max_spacing_fraction, "max_spacing_fraction");
+  positive(max_faces, "max_faces");
+  positive(faces_per_width_squared, "faces_per_width_squared");
+  positive(far_above_factor, "far_above_factor");
+  positive(min_simplified_faces, "min_simplified_faces");
+  positive(max_input_faces, "max_input_faces");
+  positive(max_sheets, "max_sheets");
   if (max_spacing_fraction > 1) {
     throw OptionError("limits.max_spacing_fraction", "must be at most 1 (got " + short_number(max_spacing_fraction) + ")");
   }
@@ -128,6 +134,40 @@ WorkEstimate check_work_before_decomposition(const Mesh& mesh_mm, double size_mm
                 " faces first");
   }
   return e;
+}
+
+std::size_t working_faces(double area_mm2, double width_mm, const WorkLimits& limits) {
+  const double faces = limits.faces_per_width_squared * area_mm2 / (width_mm * width_mm);
+  return std::size_t(std::clamp(faces, std::min(limits.min_simplified_faces, limits.max_faces), limits.max_faces));
+}
+
+namespace {
+
+[[noreturn]] void refuse_sheets(const std::string& how_many, double side_mm, const WorkLimits& limits) {
+  throw OptionError("unfold.bed_width", "the ribbon takes " + how_many + " sheets of this bed, more than the " +
+                                            count(limits.max_sheets) +
+                                            " a cut plan may have (limits.max_sheets); give a bed of at least " +
+                                            short_number(round_up(side_mm)) + "x" + short_number(round_up(side_mm)) +
+                                            " mm, or a smaller size");
+}
+
+} // namespace
+
+void check_sheets_before_decomposition(double area_mm2, double bed_width_mm, double bed_height_mm, double margin_mm,
+                                       const WorkLimits& limits) {
+  const double usable = (bed_width_mm - 2 * margin_mm) * (bed_height_mm - 2 * margin_mm);
+  if (!(usable > 0)) return; // UnfoldOptions::validate() names a bed with no room inside its margins
+  const double sheets = area_mm2 / usable;
+  if (!(sheets > limits.max_sheets)) return;
+  // A square bed whose usable part holds the area on max_sheets sheets, with the same margins.
+  refuse_sheets("at least " + count(std::ceil(sheets)), std::sqrt(area_mm2 / limits.max_sheets) + 2 * margin_mm, limits);
+}
+
+void check_sheets(int sheets, double bed_width_mm, double bed_height_mm, const WorkLimits& limits) {
+  if (!(double(sheets) > limits.max_sheets)) return;
+  // The same pieces on bigger sheets: about sheets / max_sheets times the area.
+  const double grow = std::sqrt(double(sheets) / limits.max_sheets);
+  refuse_sheets(std::to_string(sheets), grow * std::max(bed_width_mm, bed_height_mm), limits);
 }
 
 void check_windings_work(const Decomposition& d, const SpiralOptions& spiral, double width_mm, const WorkLimits& limits) {

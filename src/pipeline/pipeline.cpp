@@ -11,6 +11,7 @@
 #include "zipit/param/cylinder_atlas_from_param.hpp"
 #include "zipit/mesh/error.hpp"
 #include "zipit/pipeline/detail/finite_output.hpp"
+#include "zipit/pipeline/detail/option_ranges.hpp"
 
 namespace zipit {
 
@@ -26,39 +27,10 @@ const char* stage_name(PipelineStage stage) {
   return "?";
 }
 
-namespace {
-
-// The largest size, width and bed side accepted (mm): far beyond any model that can be cut, and
-// small enough that nothing downstream overflows.
-constexpr double largest_mm = 1e5, smallest_size_mm = 1;
-
-void check_range(double value, const std::string& option, double lo, double hi, const std::string& what) {
-  if (!(value >= lo && value <= hi)) {
-    throw OptionError(option, "must be " + what + " between " + detail::short_number(lo) + " and " +
-                                  detail::short_number(hi) + " (got " + detail::short_number(value) + ")");
-  }
-}
-
-} // namespace
-
 void PipelineOptions::validate() const {
   limits.validate();
-  check_range(size_mm, "size_mm", smallest_size_mm, largest_mm, "a size in mm");
-  if (width_mm != 0 && !(width_mm >= limits.min_width_mm && width_mm <= largest_mm)) {
-    throw OptionError("width_mm", "must be 0 (pick one) or between " + detail::short_number(limits.min_width_mm) +
-                                      " mm (limits.min_width_mm: the narrowest ribbon that can be cut) and " +
-                                      detail::short_number(largest_mm) + " mm (got " + detail::short_number(width_mm) + ")");
-  }
+  detail::check_option_ranges(*this);
   if (labels.empty() == (auto_k <= 0)) throw OptionError("labels", "give either labels or auto_k > 0, not both");
-  // How many windings fit is a matter of the mesh: check_windings_work() and check_ribbon_widths().
-  for (double w : spiral.windings) {
-    if (!(w >= 0) || !std::isfinite(w)) {
-      throw OptionError("spiral.windings", "must be 0 (from the width) or a positive number (got " +
-                                               detail::short_number(w) + ")");
-    }
-  }
-  check_range(unfold.bed_width, "unfold.bed_width", 0, largest_mm, "a bed width in mm");
-  check_range(unfold.bed_height, "unfold.bed_height", 0, largest_mm, "a bed height in mm");
   param.validate();
   unfold.validate();
   plan.validate();
@@ -95,6 +67,47 @@ void scale_to_size(const Mesh& input, double size_mm, PipelineResult& r) {
   scale_mesh(r.mesh, r.scale);
 }
 
+double surface_area(const Mesh& mesh) { return CGAL::to_double(CGAL::Polygon_mesh_processing::area(mesh)); }
+
+[[noreturn]] void refuse_simplify(const std::string& problem) { throw OptionError("simplify", problem); }
+
+// The mesh brought to the resolution the work needs (Simplify), or refused when it is far above
+// it and may not be simplified. Labels name the input's faces, so a labelled mesh is never
+// simplified.
+void simplify_stage(const PipelineOptions& o, PipelineResult& r) {
+  const WorkLimits& limits = o.limits;
+  const std::size_t faces = r.mesh.number_of_faces();
+  const std::string has = "the mesh has " + std::to_string(faces) + " faces";
+  const std::string most = detail::short_number(limits.max_faces);
+  std::size_t target = 0;
+  if (o.simplify == Simplify::to_faces) {
+    if (faces <= o.simplify_faces) return;
+    if (!o.labels.empty()) refuse_simplify("a labels file names the faces of the mesh as it is, so it cannot be simplified; "
+                                           "simplify it and label it again, or use an automatic decomposition");
+    target = o.simplify_faces;
+  } else {
+    const double width = estimate_work(surface_area(r.mesh), faces, o.width_mm).width_mm;
+    const std::size_t working = working_faces(surface_area(r.mesh), width, limits);
+    const bool over = double(faces) > limits.max_faces;
+    if (o.simplify == Simplify::off || !o.labels.empty()) {
+      if (!over) return;
+      refuse_simplify(has + ", more than the " + most + " zipit works through (limits.max_faces)" +
+                      (o.labels.empty() ? "; let zipit simplify it (automatic, or to a face count such as " +
+                                              std::to_string(working) + ")"
+                                        : ", and a labels file names its faces as they are, so it cannot be simplified; "
+                                          "simplify it and label it again, or use an automatic decomposition"));
+    }
+    if (!over && !(double(faces) > limits.far_above_factor * double(working))) return;
+    target = working;
+  }
+  if (double(faces) > limits.max_input_faces) {
+    throw Error(has + ", more than the " + detail::short_number(limits.max_input_faces) +
+                " zipit simplifies in reasonable time (limits.max_input_faces); simplify it to at most " + most +
+                " faces with another tool first");
+  }
+  r.simplified = simplify_mesh(r.mesh, target);
+}
+
 void decompose_stage(const PipelineOptions& o, PipelineResult& r) {
   r.decomposition = o.labels.empty() ? auto_decompose(r.mesh, o.auto_k).decomposition : decompose(r.mesh, o.labels);
   // Order, windings and passing points can be checked before the long parameterization; a bad
@@ -122,10 +135,14 @@ void ribbon_stage(PipelineResult& r) {
   r.ribbon_metrics = measure_ribbon(r.ribbon, r.mesh, 20000, r.decomposition.face_cylinder);
 }
 
+// The margin the unfolding keeps around every piece: its own and room for the seam allowance.
+double unfold_margin(const PipelineOptions& o) { return o.unfold.margin + 2 * offset_outline_reach * o.plan.seam_allowance; }
+
 void unfold_stage(const PipelineOptions& o, PipelineResult& r) {
   UnfoldOptions uo = o.unfold;
-  uo.margin += 2 * offset_outline_reach * o.plan.seam_allowance; // room for both neighbours' allowance
+  uo.margin = unfold_margin(o); // room for both neighbours' allowance
   r.layout = unfold(r.ribbon, uo);
+  check_sheets(r.layout.sheets, uo.bed_width, uo.bed_height, o.limits);
 }
 
 } // namespace
@@ -135,8 +152,15 @@ PipelineResult run_pipeline(const Mesh& input, const PipelineOptions& o) {
   const auto t0 = Clock::now();
   PipelineResult r;
   scale_to_size(input, o.size_mm, r);
+  simplify_stage(o, r);
+  if (r.simplified.faces_after != r.simplified.faces_before) r.seconds["simplify"] = r.simplified.seconds;
   if (o.labels.empty()) check_auto_k(r.mesh, o.auto_k, o.limits);
   const WorkEstimate estimate = check_work_before_decomposition(r.mesh, o.size_mm, o.width_mm, o.limits);
+  UnfoldOptions bed = o.unfold; // a bed the seam allowance leaves no room on fails now, not after the work
+  bed.margin = unfold_margin(o);
+  bed.validate();
+  check_sheets_before_decomposition(surface_area(r.mesh), o.unfold.bed_width, o.unfold.bed_height, unfold_margin(o),
+                                    o.limits);
 
   // Runs one stage, timed under `key`; false once the stage after which to stop has run.
   auto run = [&](PipelineStage stage, const char* key, auto&& work) {

@@ -31,6 +31,21 @@ struct WorkLimits {
   /// Explicit windings may not space a cylinder's lines wider than this fraction of its loop
   /// length: the ribbon then hardly winds at all and the later stages degenerate.
   double max_spacing_fraction = 0.8;
+  /// Faces the heavy stages work on (decomposition, parameterization): a larger mesh is
+  /// simplified first or refused (PipelineOptions::simplify).
+  double max_faces = 1e6;
+  /// The working resolution: faces per square of the ribbon width (edges about an eighth of
+  /// the width; the ribbon samples the surface four times per width along the curve).
+  double faces_per_width_squared = 150;
+  /// A mesh with more than this many times its working resolution is far above it: simplified
+  /// by default (Simplify::automatic).
+  double far_above_factor = 10;
+  /// The fewest faces a simplification to the working resolution leaves.
+  double min_simplified_faces = 20000;
+  /// The most faces zipit simplifies (reading and edge collapse take about 7 s per million).
+  double max_input_faces = 8e6;
+  /// Sheets of the bed the cut plan may take.
+  double max_sheets = 100;
 
   /// Throws zipit::OptionError("limits.<field>") for a limit that is not a positive number
   /// (max_spacing_fraction: in (0, 1]).
@@ -62,6 +77,19 @@ void check_auto_k(const Mesh& mesh, int k, const WorkLimits& limits);
 /// works), more memory than max_memory_bytes (zipit::Error: too many faces). Returns the estimate.
 WorkEstimate check_work_before_decomposition(const Mesh& mesh_mm, double size_mm, double width_mm,
                                              const WorkLimits& limits);
+
+/// The faces a surface of `area_mm2` needs for a ribbon `width_mm` wide: faces_per_width_squared
+/// area / width^2, within [min_simplified_faces, max_faces].
+std::size_t working_faces(double area_mm2, double width_mm, const WorkLimits& limits);
+
+/// Before decomposition, from the surface's area (mm^2; the ribbon covers it once) and the bed
+/// with `margin_mm` kept free at its edges: at least area / (bed less margins) sheets, against
+/// max_sheets. Throws OptionError("unfold.bed_width") naming a bed that holds it.
+void check_sheets_before_decomposition(double area_mm2, double bed_width_mm, double bed_height_mm, double margin_mm,
+                                       const WorkLimits& limits);
+
+/// After nesting: `sheets` against max_sheets (OptionError "unfold.bed_width").
+void check_sheets(int sheets, double bed_width_mm, double bed_height_mm, const WorkLimits& limits);
 
 /// After decomposition: the samples that explicit `spiral.windings` make (each line winds
 /// w times around a loop as long as its cylinder's loops, sampled four times per `width_mm`)

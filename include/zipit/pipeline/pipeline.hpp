@@ -1,6 +1,7 @@
 #pragma once
 // The whole method behind one call: scale, decompose, parameterize, spiral, ribbon, unfold, plan.
 // `zipit make` is this plus file writing; library users can call the stages one by one instead.
+#include <cstddef>
 #include <functional>
 #include <map>
 #include <string>
@@ -8,6 +9,7 @@
 
 #include "zipit/atlas/cylinder_atlas.hpp"
 #include "zipit/decompose/decomposition.hpp"
+#include "zipit/mesh/simplify.hpp"
 #include "zipit/plan/fabrication.hpp"
 #include "zipit/param/parameterization.hpp"
 #include "zipit/pipeline/budget.hpp"
@@ -24,6 +26,17 @@ enum class PipelineStage { decompose, param, spiral, ribbon, unfold, plan };
 /// "decompose", "param", ...: the names stage_started() reports.
 const char* stage_name(PipelineStage stage);
 
+/// What run_pipeline() does with a mesh finer than the work needs (WorkLimits in budget.hpp).
+enum class Simplify {
+  /// Simplify to working_faces() a mesh above limits.max_faces, or above far_above_factor times
+  /// working_faces() (not with labels: they name the input's faces).
+  automatic,
+  /// Never; a mesh above limits.max_faces is refused (OptionError "simplify").
+  off,
+  /// Simplify to simplify_faces a mesh above it (at most limits.max_faces; not with labels).
+  to_faces
+};
+
 struct PipelineOptions {
   double size_mm = 500;   ///< the mesh is scaled so its bounding box's largest side is this long
   /// Ribbon width in mm; 0 picks default_width().
@@ -36,6 +49,8 @@ struct PipelineOptions {
   PlanOptions plan;
   /// Bounds on the work, checked before the heavy stages (budget.hpp).
   WorkLimits limits;
+  Simplify simplify = Simplify::automatic;
+  std::size_t simplify_faces = 0; ///< the target of Simplify::to_faces
   /// The last stage to run; the result's later fields stay empty (`zipit make --stop-after`).
   PipelineStage stop_after = PipelineStage::plan;
   /// Called when a stage starts, with stage_name() of it.
@@ -43,13 +58,15 @@ struct PipelineOptions {
   /// Throws zipit::OptionError naming the field ("size_mm", "width_mm", "labels", "spiral.windings",
   /// ...), after checking the nested options' own validate(). Ranges: size_mm 1 to 100000,
   /// width_mm 0 or limits.min_width_mm to 100000, windings 0 (from the
-  /// width) or positive, bed sides up to 100000 mm; run_pipeline() checks the
+  /// width) or positive, bed sides up to 100000 mm, plan.seam_allowance 0 to 10 mm,
+  /// simplify_faces 4 to limits.max_faces (detail::check_option_ranges()); run_pipeline() checks the
   /// work the mesh makes of them (budget.hpp) before each heavy stage.
   void validate() const;
 };
 
 struct PipelineResult {
-  Mesh mesh;               ///< the input scaled to mm
+  Mesh mesh;               ///< the input scaled to mm (and simplified, see `simplified`)
+  SimplifyResult simplified; ///< faces_before == faces_after when the mesh was used as given
   double scale = 1;        ///< mm per input unit
   Decomposition decomposition;
   Parameterization param;
