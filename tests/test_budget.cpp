@@ -175,6 +175,13 @@ TEST_CASE("pipeline: every option a user types is range-checked by its field pat
   CHECK(option_of([](PipelineOptions& o) { o.unfold.bed_width = 1e300; }) == "unfold.bed_width");
   CHECK(option_of([](PipelineOptions& o) { o.unfold.bed_height = INFINITY; }) == "unfold.bed_height");
   CHECK(option_of([](PipelineOptions& o) { o.limits.min_width_mm = -1; }) == "limits.min_width_mm");
+  CHECK(option_of([](PipelineOptions& o) { o.plan.seam_allowance = 10; }) == "(accepted)");
+  CHECK(option_of([](PipelineOptions& o) { o.plan.seam_allowance = 10.5; }) == "plan.seam_allowance");
+  CHECK(option_of([](PipelineOptions& o) { o.plan.seam_allowance = NAN; }) == "plan.seam_allowance");
+  CHECK(option_of([](PipelineOptions& o) { o.simplify = Simplify::to_faces, o.simplify_faces = 3; }) == "simplify_faces");
+  CHECK(option_of([](PipelineOptions& o) { o.simplify = Simplify::to_faces, o.simplify_faces = 2000000; }) ==
+        "simplify_faces");
+  CHECK(option_of([](PipelineOptions& o) { o.simplify = Simplify::to_faces, o.simplify_faces = 5000; }) == "(accepted)");
 }
 
 TEST_CASE("pipeline: a non-finite number a stage produced is an internal error naming the stage", "[pipeline][budget]") {
@@ -193,4 +200,73 @@ TEST_CASE("pipeline: a non-finite number a stage produced is an internal error n
   r.layout.pieces.push_back(FlatPiece({{0, 0}, {1, 0}, {0, INFINITY}}, {Vertex(0), Vertex(1), Vertex(2)}, {{0, 1, 2}},
                                       {Face(0)}));
   REQUIRE_THROWS_WITH(detail::check_finite_output(PipelineStage::unfold, r), "unfold: a flat position of piece 0 is not finite");
+}
+
+TEST_CASE("budget: more sheets than a plan may have are refused with a bed that holds it", "[budget]") {
+  WorkLimits limits;
+  const double area = 1e6; // 1 m2
+  const Refusal r = refusal([&] { check_sheets_before_decomposition(area, 40, 40, 5, limits); }, "at least ");
+  CHECK(r.option == "unfold.bed_width");
+  CHECK(r.suggested == Approx(std::ceil(area / (30.0 * 30.0))));
+  // The bed it suggests holds the area on max_sheets sheets.
+  const Refusal bed = refusal([&] { check_sheets_before_decomposition(area, 40, 40, 5, limits); }, "a bed of at least ");
+  CHECK_NOTHROW(check_sheets_before_decomposition(area, bed.suggested, bed.suggested, 5, limits));
+  CHECK_NOTHROW(check_sheets_before_decomposition(area, 600, 400, 5, limits));
+  // After nesting: the count itself.
+  CHECK_NOTHROW(check_sheets(100, 600, 400, limits));
+  CHECK(refusal([&] { check_sheets(101, 600, 400, limits); }, "a bed of at least ").option == "unfold.bed_width");
+}
+
+TEST_CASE("budget: the working resolution follows the ribbon width", "[budget]") {
+  const WorkLimits limits;
+  CHECK(working_faces(1e6, 10, limits) == std::size_t(limits.faces_per_width_squared * 1e6 / 100));
+  CHECK(working_faces(1e6, 20, limits) < working_faces(1e6, 10, limits)); // wider: fewer faces
+  CHECK(working_faces(1e6, 1000, limits) == std::size_t(limits.min_simplified_faces));
+  CHECK(working_faces(1e9, 3, limits) == std::size_t(limits.max_faces));
+}
+
+TEST_CASE("pipeline: a mesh far above the working resolution is simplified, or refused naming simplify", "[pipeline][budget]") {
+  const Mesh capsule = make_capsule({1.0, 2.0, 64});
+  PipelineOptions o;
+  o.auto_k = 2;
+  o.stop_after = PipelineStage::decompose;
+  o.limits.min_simplified_faces = 500;
+  o.limits.max_faces = double(capsule.number_of_faces()) / 2;
+  SECTION("automatic: simplified to the working resolution, with a note") {
+    const PipelineResult r = run_pipeline(capsule, o);
+    CHECK(r.simplified.faces_before == capsule.number_of_faces());
+    CHECK(r.simplified.faces_after == r.mesh.number_of_faces());
+    CHECK(double(r.mesh.number_of_faces()) <= o.limits.max_faces);
+    CHECK_THAT(r.simplified.note, Contains("simplified from"));
+    CHECK(r.decomposition.cylinders.size() == 2);
+  }
+  SECTION("a face count") {
+    o.simplify = Simplify::to_faces;
+    o.simplify_faces = 1000;
+    const PipelineResult r = run_pipeline(capsule, o);
+    CHECK(r.mesh.number_of_faces() <= 1002);
+  }
+  SECTION("off: refused, naming the option that simplifies") {
+    o.simplify = Simplify::off;
+    const Refusal r = refusal([&] { run_pipeline(capsule, o); }, "such as ");
+    CHECK(r.option == "simplify");
+    CHECK(r.suggested <= o.limits.max_faces);
+  }
+  SECTION("labels name the input's faces: never simplified") {
+    o.auto_k = 0;
+    o.labels.assign(capsule.number_of_faces(), 0);
+    try {
+      run_pipeline(capsule, o);
+      FAIL("accepted");
+    } catch (const OptionError& e) {
+      CHECK(e.option() == "simplify");
+      CHECK_THAT(e.problem(), Contains("labels file"));
+    }
+  }
+  SECTION("below the limits nothing changes") {
+    o.limits = WorkLimits{};
+    const PipelineResult r = run_pipeline(capsule, o);
+    CHECK(r.mesh.number_of_faces() == capsule.number_of_faces());
+    CHECK(r.simplified.note.empty());
+  }
 }

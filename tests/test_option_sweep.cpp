@@ -125,3 +125,25 @@ TEST_CASE("option sweep: random make arguments exit 0 or 2, never an internal er
   }
 }
 #endif
+
+// The issue's `--windings 1,1,0.15` (now refused as hardly winding by limits.max_spacing_fraction)
+// once gave "sheet: cut[15], point 2 is not finite". With that limit lifted the run must still
+// end in finite pieces: the fault was downstream, not in the options.
+TEST_CASE("pipeline: windings 1,1,0.15 on the T end in finite flat pieces", "[pipeline][budget]") {
+  TShapeOptions t;
+  t.resolution = 10; // the bundled data/t_shape.off
+  const TShape tee = make_t_shape(t);
+  PipelineOptions o;
+  o.labels = tee.labels;
+  o.spiral.windings = {1, 1, 0.15};
+  o.limits.max_spacing_fraction = 1;
+  const PipelineResult r = run_pipeline(tee.mesh, o);
+  CHECK(r.layout.flipped == 0);
+  for (const FlatPiece& piece : r.layout.pieces) {
+    for (Vertex v : piece.mesh().vertices()) REQUIRE(piece.position(v).allFinite());
+  }
+  for (Edge e : r.ribbon.mesh().edges()) {
+    const Halfedge h = r.ribbon.mesh().halfedge(e);
+    CHECK((r.ribbon.position(r.ribbon.mesh().source(h)) - r.ribbon.position(r.ribbon.mesh().target(h))).norm() > 1e-9);
+  }
+}

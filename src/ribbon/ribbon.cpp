@@ -218,6 +218,10 @@ std::vector<std::size_t> region_polygon(const std::vector<Chord>& chords, const 
   return poly;
 }
 
+// Twice a triangle's area over its longest edge squared below which it counts as flat (about
+// the sine of its largest angle: 1e-6 is a microradian).
+constexpr double flat_triangle = 1e-6;
+
 // The two triangles of the quad (a, a+1, b-1, b) between two rulings, in local indices: the
 // diagonal whose midpoint lies closer to the surface, or without one the shorter diagonal.
 std::vector<std::array<int, 3>> split_quad(const std::vector<RibbonVertex>& cycle, const std::vector<std::size_t>& quad,
@@ -229,6 +233,16 @@ std::vector<std::array<int, 3>> split_quad(const std::vector<RibbonVertex>& cycl
     const double d13 = std::sqrt(CGAL::to_double(surface->squared_distance(point(0.5 * (P(1) + P(3))))));
     first_diagonal = d02 < d13;
   }
+  // Where a ruling's end and the next curve sample lie in line with the ruling (the curve runs
+  // along it, as at a turn), one diagonal makes a triangle with collinear corners: its flat copy
+  // has no orientation (triceratops --auto 6 unfolded one as flipped). The other one is fine.
+  const auto flat = [&](int i, int j, int k) {
+    const Eigen::Vector3d a = P(std::size_t(i)), b = P(std::size_t(j)), c = P(std::size_t(k));
+    const double longest = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+    return (b - a).cross(c - a).norm() <= flat_triangle * longest;
+  };
+  const bool first_flat = flat(0, 1, 2) || flat(0, 2, 3), second_flat = flat(0, 1, 3) || flat(1, 2, 3);
+  if (first_flat != second_flat) first_diagonal = second_flat;
   if (first_diagonal) return {{0, 1, 2}, {0, 2, 3}};
   return {{0, 1, 3}, {1, 2, 3}};
 }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 #include "zipit/mesh/error.hpp"
 #include "zipit/unfold/detail/nesting.hpp"
@@ -82,6 +84,12 @@ Layout unfold(const Ribbon& ribbon, const UnfoldOptions& options) {
   layout.overlap_cuts = growth.overlap_cuts;
   layout.bed_cuts = growth.bed_cuts;
   measure(ribbon, growth.pieces, layout);
+  // A flipped flat triangle would be cut mirrored; it comes from a ribbon triangle with
+  // (nearly) collinear corners, which make_ribbon() avoids: a bug, never passed on silently.
+  if (layout.flipped > 0) {
+    throw std::logic_error("unfold: " + std::to_string(layout.flipped) +
+                           " flat triangles came out flipped (their ribbon triangles have collinear corners)");
+  }
   layout.sheets = detail::nest_pieces(growth.pieces, options);
   layout.sheet_width = options.bed_width;
   layout.sheet_height = options.bed_height;

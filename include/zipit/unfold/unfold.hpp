@@ -89,12 +89,13 @@ struct Layout {
   double sheet_width = 0, sheet_height = 0;
   double utilization = 0;      ///< piece area / sheet area, over all sheets
   double max_edge_error = 0;   ///< largest |flat - 3D| edge length, mm
-  int flipped = 0;             ///< flat triangles with negative orientation
+  int flipped = 0;             ///< flat triangles with negative orientation: 0 (unfold() throws otherwise)
   int overlap_cuts = 0, bed_cuts = 0;
 };
 
 /// Throws zipit::OptionError("unfold.bed_width", ...) if a single triangle does not fit the bed,
-/// zipit::Error for a ribbon without triangles.
+/// zipit::Error for a ribbon without triangles, and std::logic_error ("unfold: ...") when a flat
+/// triangle comes out flipped (a ribbon triangle with collinear corners has no orientation).
 Layout unfold(const Ribbon& ribbon, const UnfoldOptions& options = {});
 
 /// Whether two triangles' interiors overlap, decided with exact predicates.
