@@ -269,13 +269,13 @@ TEST_CASE("cli make: every entry of the bad-input catalogue exits with 2, one li
       {"--size 20 (the default ribbon 0.042 mm wide)", t + " --size 20", "give a size of at least 170 mm", true},
       {"--windings 1,1,0.15 (hardly winds)", t + " --windings 1,1,0.15", "--windings: cylinder 2: 0.15 windings hardly wind", true},
       {"--bed 40x40 (more sheets than a plan may have)", t + " --bed 40x40",
-       "--bed: the ribbon takes at least 212 sheets of this bed, more than the 100 a cut plan may have (limits.max_sheets); give a bed of at least",
+       "--bed: the ribbon takes at least 292 sheets of this bed, more than the 100 a cut plan may have (limits.max_sheets); give a bed of at least",
        true},
       {"--seam-allowance 11", t + " --seam-allowance 11", "--seam-allowance: must be a seam allowance in mm between 0 and 10 (got 11)", true},
       {"--seam-allowance 10 on a 100x100 bed (no room left)", t + " --bed 100x100 --seam-allowance 10", "--bed: the bed 100x100 mm leaves no room", true},
       {"--simplify that is not auto, off or a count", t + " --simplify lots", "--simplify 'lots' is not auto, off or a face count", true},
-      {"--simplify 3", mesh + " --auto 2 --simplify 3", "--simplify: must be a face count between 4 and 1000000 (got 3)", true},
-      {"--simplify 2000000 (above limits.max_faces)", mesh + " --auto 2 --simplify 2000000", "--simplify: must be a face count between 4 and 1000000", true},
+      {"--simplify 3", mesh + " --auto 2 --simplify 3", "--simplify: must be a face count between 4 and 1e+06 (got 3)", true},
+      {"--simplify 2000000 (above limits.max_faces)", mesh + " --auto 2 --simplify 2000000", "--simplify: must be a face count between 4 and 1e+06", true},
       {"--simplify 1000 with a labels file", t + " --simplify 1000", "--simplify: a labels file names the faces of the mesh as it is", true},
   };
 

@@ -93,7 +93,8 @@ json unfold_report(const PipelineResult& run) {
               {"cuts_at_rulings", ruling_cuts},
               {"overlap_cuts", l.overlap_cuts},
               {"bed_cuts", l.bed_cuts},
-              {"flipped", l.flipped}};
+              {"flipped", l.flipped},
+              {"degenerate_triangles", l.degenerate}};
 }
 
 json zipper_report(const PipelineResult& run) {

@@ -24,7 +24,11 @@ void measure(const Ribbon& ribbon, std::vector<detail::PieceDraft>& pieces, Layo
                             c = piece.positions[std::size_t(t[2])];
       const double area = 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
       piece.area += std::abs(area);
-      layout.flipped += area < 0;
+      // Every triangle is laid out on the left of its entry edge, so its area is >= 0 but for
+      // round-off; a ribbon triangle with collinear corners has none, and its sign is noise.
+      const double longest = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+      if (std::abs(area) <= 1e-12 * longest) ++layout.degenerate;
+      else layout.flipped += area < 0;
       for (int e = 0; e < 3; ++e) {
         const auto x = std::size_t(t[std::size_t(e)]), y = std::size_t(t[std::size_t((e + 1) % 3)]);
         const double flat = (piece.positions[x] - piece.positions[y]).norm();
@@ -84,11 +88,9 @@ Layout unfold(const Ribbon& ribbon, const UnfoldOptions& options) {
   layout.overlap_cuts = growth.overlap_cuts;
   layout.bed_cuts = growth.bed_cuts;
   measure(ribbon, growth.pieces, layout);
-  // A flipped flat triangle would be cut mirrored; it comes from a ribbon triangle with
-  // (nearly) collinear corners, which make_ribbon() avoids: a bug, never passed on silently.
+  // A flipped flat triangle would be cut mirrored: a bug, never passed on silently.
   if (layout.flipped > 0) {
-    throw std::logic_error("unfold: " + std::to_string(layout.flipped) +
-                           " flat triangles came out flipped (their ribbon triangles have collinear corners)");
+    throw std::logic_error("unfold: " + std::to_string(layout.flipped) + " flat triangles came out flipped");
   }
   layout.sheets = detail::nest_pieces(growth.pieces, options);
   layout.sheet_width = options.bed_width;

@@ -90,12 +90,15 @@ struct Layout {
   double utilization = 0;      ///< piece area / sheet area, over all sheets
   double max_edge_error = 0;   ///< largest |flat - 3D| edge length, mm
   int flipped = 0;             ///< flat triangles with negative orientation: 0 (unfold() throws otherwise)
+  /// Flat triangles without area (to round-off): copies of ribbon triangles with collinear
+  /// corners, which have no orientation; harmless in the plan (the outline runs straight on).
+  int degenerate = 0;
   int overlap_cuts = 0, bed_cuts = 0;
 };
 
 /// Throws zipit::OptionError("unfold.bed_width", ...) if a single triangle does not fit the bed,
 /// zipit::Error for a ribbon without triangles, and std::logic_error ("unfold: ...") when a flat
-/// triangle comes out flipped (a ribbon triangle with collinear corners has no orientation).
+/// triangle comes out flipped beyond round-off (Layout::degenerate counts those without area).
 Layout unfold(const Ribbon& ribbon, const UnfoldOptions& options = {});
 
 /// Whether two triangles' interiors overlap, decided with exact predicates.
