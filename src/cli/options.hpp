@@ -80,6 +80,8 @@ inline std::string flag_for_option(const std::string& option) {
       {"unfold.roll_width", "--roll"},
       {"unfold.margin", "--margin"},
       {"plan.seam_allowance", "--seam-allowance"},
+      {"simplify", "--simplify"},
+      {"simplify_faces", "--simplify"},
   };
   for (const auto& [name, flag] : flags) {
     if (option == name) return flag;
@@ -100,6 +102,7 @@ struct MakeArgs {
   std::string heights = "parameter";
   std::string paper;  // "", "a4" or "letter": how plans.pdf prints the sheets
   bool force = false; // write into an --out that holds files zipit did not write
+  std::string simplify = "auto"; // auto, off or a face count (parse_simplify)
 };
 
 struct Options {
@@ -178,6 +181,9 @@ inline void add_options(CLI::App& app, Options& o) {
       ->excludes(make_bed);
   o.make_cmd->add_option("--margin", o.make_args.margin, "mm kept free at the sheet's edges and between pieces (default 5)");
   o.make_cmd->add_option("--seam-allowance", o.make_args.seam_allowance, "mm added around every outline (default 0)");
+  o.make_cmd->add_option("--simplify", o.make_args.simplify,
+                         "auto (default: a mesh far finer than the ribbon needs is simplified, with a note), "
+                         "off, or a face count to simplify to");
   o.make_cmd->add_option("--solver", o.make_args.solver, "newton (default) or slim")->check(CLI::IsMember({"newton", "slim"}));
   o.make_cmd->add_option("--up", o.make_args.up, "the model's up axis in preview.svg: x, y, z (default), -x, -y, -z");
   o.make_cmd->add_option("--stop-after", o.make_args.stop_after, "spiral: write only the curve (spiral.obj, spiral.svg)")
