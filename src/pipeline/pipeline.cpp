@@ -160,8 +160,10 @@ PipelineResult run_pipeline(const Mesh& input, const PipelineOptions& o) {
   UnfoldOptions bed = o.unfold; // a bed the seam allowance leaves no room on fails now, not after the work
   bed.margin = unfold_margin(o);
   bed.validate();
-  check_sheets_before_decomposition(surface_area(r.mesh), o.unfold.bed_width, o.unfold.bed_height, unfold_margin(o),
-                                    o.limits);
+  if (!(o.unfold.roll_width > 0)) { // a roll has no sheets to count
+    check_sheets_before_decomposition(surface_area(r.mesh), o.unfold.bed_width, o.unfold.bed_height, unfold_margin(o),
+                                      o.limits);
+  }
 
   // Runs one stage, timed under `key`; false once the stage after which to stop has run.
   auto run = [&](PipelineStage stage, const char* key, auto&& work) {
