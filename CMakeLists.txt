@@ -37,7 +37,8 @@ endfunction()
 zipit_module(mesh DEPENDS Eigen3::Eigen CGAL::CGAL SOURCES
   src/mesh/error.cpp src/mesh/allocator.cpp src/mesh/atomic_file.cpp src/mesh/mesh_build.cpp
   src/mesh/mesh_io.cpp src/mesh/input_file.cpp src/mesh/text_lines.cpp src/mesh/read_off.cpp
-  src/mesh/read_obj.cpp src/mesh/read_ply.cpp src/mesh/read_stl.cpp src/mesh/eigen_adapters.cpp src/mesh/topology.cpp src/mesh/shapes.cpp)
+  src/mesh/read_obj.cpp src/mesh/read_ply.cpp src/mesh/read_stl.cpp src/mesh/eigen_adapters.cpp src/mesh/topology.cpp src/mesh/shapes.cpp
+  src/mesh/triangulate_polygon.cpp src/mesh/repair.cpp src/mesh/remesh.cpp)
 zipit_module(decompose DEPENDS zipit::mesh SOURCES
   src/decompose/labels.cpp src/decompose/segmentation_view.cpp src/decompose/decomposition.cpp
   src/decompose/auto_decompose.cpp src/decompose/interface_copies.cpp)
@@ -63,7 +64,8 @@ zipit_module(plan DEPENDS zipit::unfold zipit::decompose SOURCES
   src/plan/zipper_metrics.cpp)
 
 # zipit::zipit: the whole method behind one call (pipeline.hpp), and every stage with it.
-add_library(zipit src/pipeline/pipeline.cpp src/pipeline/budget.cpp src/pipeline/finite_output.cpp)
+add_library(zipit src/pipeline/pipeline.cpp src/pipeline/budget.cpp src/pipeline/finite_output.cpp
+  src/pipeline/intake_remesh.cpp)
 add_library(zipit::zipit ALIAS zipit)
 target_compile_features(zipit PUBLIC cxx_std_17)
 set_target_properties(zipit PROPERTIES CXX_EXTENSIONS OFF POSITION_INDEPENDENT_CODE ON

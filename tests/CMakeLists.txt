@@ -33,6 +33,8 @@ add_executable(zipit_tests
   test_budget.cpp
   test_allocator.cpp
   test_openmp_inline.cpp
+  test_repair.cpp
+  test_remesh.cpp
 )
 target_link_libraries(zipit_tests PRIVATE zipit::zipit zipit_openmp_hook Catch2::Catch2)
 target_compile_definitions(zipit_tests PRIVATE ZIPIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

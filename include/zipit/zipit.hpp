@@ -8,6 +8,8 @@
 #include "zipit/mesh/eigen_adapters.hpp"
 #include "zipit/mesh/topology.hpp"
 #include "zipit/mesh/shapes.hpp"
+#include "zipit/mesh/repair.hpp"
+#include "zipit/mesh/remesh.hpp"
 #include "zipit/atlas/atlas_chart.hpp"
 #include "zipit/atlas/cylinder_atlas.hpp"
 #include "zipit/decompose/labels.hpp"

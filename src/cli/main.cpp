@@ -29,6 +29,15 @@ namespace {
 
 using zipit::cli::StagedOutputDir;
 
+// Every subcommand reads its mesh through repair at intake (repair.hpp).
+bool keep_largest_component = false;
+
+zipit::RepairedMesh read_input(const std::string& path) {
+  zipit::RepairOptions o;
+  o.largest_component = keep_largest_component;
+  return zipit::read_repaired_mesh(path, o);
+}
+
 json describe(const zipit::BuiltMesh& built) {
   const zipit::TopologySummary t = zipit::topology_summary(built.mesh);
   return json{{"vertices", t.vertices},       {"faces", t.faces},
@@ -38,9 +47,16 @@ json describe(const zipit::BuiltMesh& built) {
               {"notes", built.report.notes}};
 }
 
+json describe(const zipit::RepairedMesh& repaired) {
+  json info = describe(repaired.built);
+  info["repairs"] = repaired.repairs;
+  return info;
+}
+
 int run_info(const std::string& mesh_path, bool as_json) {
-  const zipit::BuiltMesh built = zipit::read_mesh(mesh_path);
-  const json info = describe(built);
+  const zipit::RepairedMesh repaired = read_input(mesh_path);
+  const zipit::BuiltMesh& built = repaired.built;
+  const json info = describe(repaired);
   if (as_json) {
     std::cout << info.dump(2) << "\n";
     return 0;
@@ -79,7 +95,7 @@ int run_decompose(const std::string& mesh_path, int k, const std::string& labels
       zipit::cli::refuse_to_replace_inputs(output, {mesh_path, labels_in});
     }
   }
-  const zipit::Mesh mesh = zipit::read_mesh(mesh_path).mesh;
+  const zipit::Mesh mesh = read_input(mesh_path).built.mesh;
   const auto start = std::chrono::steady_clock::now();
   std::vector<int> labels;
   zipit::Decomposition d;
@@ -159,7 +175,7 @@ int run_param(const std::string& mesh_path, int k, const std::string& labels_pat
   }
 
   const auto start = std::chrono::steady_clock::now();
-  const zipit::Mesh mesh = zipit::read_mesh(mesh_path).mesh;
+  const zipit::Mesh mesh = read_input(mesh_path).built.mesh;
   const double seconds_read = seconds_since(start);
   const auto start_decomposition = std::chrono::steady_clock::now();
   zipit::Decomposition d;
@@ -236,6 +252,7 @@ zipit::PipelineOptions pipeline_options(const zipit::cli::MakeArgs& a) {
   o.param.solver = a.solver == "slim" ? zipit::ParamSolver::slim : zipit::ParamSolver::newton;
   std::tie(o.unfold.bed_width, o.unfold.bed_height) = zipit::cli::parse_bed(a.bed);
   o.plan.seam_allowance = a.seam_allowance;
+  o.remesh = zipit::cli::parse_remesh(a.remesh);
   if (a.stop_after == "spiral") o.stop_after = zipit::PipelineStage::spiral;
   return o;
 }
@@ -335,7 +352,8 @@ int run_make(const zipit::cli::MakeArgs& a) {
   zipit::PipelineOptions o = pipeline_options(a);
   zipit::cli::parse_up(a.up); // a bad --up fails now, not after the pipeline
   const auto start = std::chrono::steady_clock::now();
-  const zipit::Mesh mesh = zipit::read_mesh(a.mesh).mesh;
+  const zipit::RepairedMesh repaired = read_input(a.mesh);
+  const zipit::Mesh& mesh = repaired.built.mesh;
   const double seconds_read = seconds_since(start);
   if (!a.labels.empty()) o.labels = zipit::read_labels(a.labels, mesh.number_of_faces());
   o.validate();
@@ -356,6 +374,7 @@ int run_make(const zipit::cli::MakeArgs& a) {
 
   const bool whole_run = o.stop_after == zipit::PipelineStage::plan;
   json report = make_report(a, mesh, run, whole_run);
+  zipit::cli::add_intake_report(report["input"], repaired.repairs, run.remesh);
   std::vector<std::string> written;
   write_curve_files(out, run, written);
   if (whole_run) write_plan_files(out, a, run, written);
@@ -365,7 +384,15 @@ int run_make(const zipit::cli::MakeArgs& a) {
   report["seconds"] = seconds;
   write_json_file(out.file("report.json"), report);
   out.commit();
-  if (!a.quiet) print_make_summary(a, run, whole_run, written);
+  if (!a.quiet) {
+    for (const std::string& repair : repaired.repairs) std::cout << "repaired: " << repair << "\n";
+    if (run.remesh.remeshed) {
+      std::cout << "remeshed: " << run.remesh.faces_before << " -> " << run.remesh.faces_after << " faces, edges of "
+                << run.remesh.edge_length << " mm, " << run.remesh.sharp_edges << " sharp edges kept (" << run.remesh.reason
+                << ")\n";
+    }
+    print_make_summary(a, run, whole_run, written);
+  }
   return 0;
 }
 
@@ -387,6 +414,7 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  keep_largest_component = o.largest_component;
   try {
     if (*o.info_cmd) return run_info(o.mesh_path, o.as_json);
     if (*o.shape_cmd) return run_shape(o.shape_name, o.resolution, o.closed, o.shape_out);

@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 
 #include "zipit/mesh/error.hpp"
+#include "zipit/mesh/remesh.hpp"
 
 namespace zipit::cli {
 
@@ -61,6 +62,25 @@ inline CLI::Validator positive_number() {
       "POSITIVE");
 }
 
+// "auto", "off" or an edge length in mm -> the library's remeshing options.
+inline zipit::RemeshOptions parse_remesh(const std::string& text) {
+  zipit::RemeshOptions o;
+  if (text == "auto") return o;
+  o.mode = zipit::RemeshMode::off;
+  if (text == "off") return o;
+  try {
+    std::size_t used = 0;
+    const double edge = std::stod(text, &used);
+    if (used == text.size() && edge > 0 && std::isfinite(edge)) {
+      o.mode = zipit::RemeshMode::edge_length;
+      o.edge_length = edge;
+      return o;
+    }
+  } catch (const std::exception&) {
+  }
+  throw zipit::Error("--remesh '" + text + "' is not auto, off or an edge length in mm (e.g. 10)");
+}
+
 /// The flag that sets a library option (OptionError::option(): "spiral.windings", ...), or the
 /// option's own name when the command line has no flag for it.
 inline std::string flag_for_option(const std::string& option) {
@@ -78,6 +98,8 @@ inline std::string flag_for_option(const std::string& option) {
       {"unfold.bed_width", "--bed"},
       {"unfold.bed_height", "--bed"},
       {"plan.seam_allowance", "--seam-allowance"},
+      {"remesh.edge_length", "--remesh"},
+      {"repair.largest_component", "--largest-component"},
   };
   for (const auto& [name, flag] : flags) {
     if (option == name) return flag;
@@ -95,6 +117,7 @@ struct MakeArgs {
   std::vector<double> windings, passing;
   bool quiet = false;
   std::string heights = "parameter";
+  std::string remesh = "auto"; // auto, off or an edge length in mm
 };
 
 struct Options {
@@ -111,6 +134,7 @@ struct Options {
   int param_k = 0;
   bool param_quiet = false;
   MakeArgs make_args;
+  bool largest_component = false; // every subcommand that reads a mesh: keep its largest part
 };
 
 /// Declares every subcommand and option on `app`, bound to `o`.
@@ -119,6 +143,7 @@ inline void add_options(CLI::App& app, Options& o) {
   o.info_cmd = app.add_subcommand("info", "Read and validate a mesh, print its statistics");
   o.info_cmd->add_option("MESH", o.mesh_path, "mesh file (.off, .obj, .ply, .stl)")->required();
   o.info_cmd->add_flag("--json", o.as_json, "print the statistics as JSON");
+  o.info_cmd->add_flag("--largest-component", o.largest_component, "keep the largest connected part of the mesh");
 
   o.shape_cmd = app.add_subcommand("shape", "Write one of zipit's procedural test shapes");
   o.shape_cmd->add_option("NAME", o.shape_name, "tube, capsule, torus or t")->required();
@@ -132,6 +157,7 @@ inline void add_options(CLI::App& app, Options& o) {
   o.decompose_cmd->add_option("MESH", o.decompose_mesh, "mesh file")->required();
   o.decompose_cmd->add_option("--auto", o.auto_k, "automatic decomposition into K cylinders")->check(CLI::Range(1, 1000));
   o.decompose_cmd->add_option("--labels", o.decompose_labels_in, "check an existing labels file instead");
+  o.decompose_cmd->add_flag("--largest-component", o.largest_component, "keep the largest connected part of the mesh");
   o.decompose_cmd->add_option("-o,--output", o.decompose_out,
                                "write NAME.labels (editable) and NAME.labels.svg, NAME.labels.ply (the regions); "
                                "never over an input. Without -o nothing is written");
@@ -146,6 +172,7 @@ inline void add_options(CLI::App& app, Options& o) {
       ->check(CLI::IsMember({"newton", "slim"}));
   o.param_cmd->add_option("--out", o.param_out, "output folder (default zipit-out)");
   o.param_cmd->add_flag("--quiet", o.param_quiet, "no progress display and no summary");
+  o.param_cmd->add_flag("--largest-component", o.largest_component, "keep the largest connected part of the mesh");
 
   o.make_cmd = app.add_subcommand("make", "The whole job: cut plans (sheet-NN.svg/.dxf), ribbon.obj, flat.obj, preview.svg, report.json");
   o.make_cmd->add_option("MESH", o.make_args.mesh, "mesh file")->required();
@@ -173,6 +200,9 @@ inline void add_options(CLI::App& app, Options& o) {
       ->check(CLI::IsMember({"spiral"}));
   o.make_cmd->add_option("--out", o.make_args.out, "output folder (default zipit-out)");
   o.make_cmd->add_flag("--quiet", o.make_args.quiet, "no progress display and no summary");
+  o.make_cmd->add_option("--remesh", o.make_args.remesh,
+                         "auto (default: only a mesh too coarse or uneven for the ribbon), off, or an edge length in mm");
+  o.make_cmd->add_flag("--largest-component", o.largest_component, "keep the largest connected part of the mesh");
 }
 
 } // namespace zipit::cli

@@ -17,6 +17,14 @@ json input_report(const Mesh& mesh) {
               {"boundary_loops", t.boundary_loops}, {"genus", t.genus}};
 }
 
+void add_intake_report(json& input, const std::vector<std::string>& repairs, const RemeshReport& remesh) {
+  input["repairs"] = repairs;
+  input["remeshed_faces"] = remesh.remeshed ? remesh.faces_after : 0;
+  input["remesh"] = json{{"remeshed", remesh.remeshed},          {"reason", remesh.reason},
+                         {"edge_length_mm", remesh.edge_length}, {"faces_before", remesh.faces_before},
+                         {"faces_after", remesh.faces_after},    {"sharp_edges", remesh.sharp_edges}};
+}
+
 json decomposition_report(const Decomposition& d, const std::vector<int>& order) {
   json faces = json::array();
   for (const Cylinder& c : d.cylinders) faces.push_back(c.faces.size());

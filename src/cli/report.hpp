@@ -1,6 +1,7 @@
 #pragma once
 // The sections of report.json (see ARCHITECTURE.md, "report.json"), one function per section, so
 // every subcommand that writes a report (`param`, later `make`) writes the same keys.
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -14,6 +15,11 @@ namespace zipit::cli {
 
 /// "input": vertices, faces, edges, components, boundary_loops, genus of the input surface.
 nlohmann::json input_report(const Mesh& mesh);
+
+/// Adds to "input" what intake changed: "repairs" (one line per repair), "remeshed_faces" (the
+/// face count after remeshing, 0 when not remeshed) and "remesh" (remeshed, reason, edge_length_mm,
+/// faces_before, faces_after, sharp_edges).
+void add_intake_report(nlohmann::json& input, const std::vector<std::string>& repairs, const RemeshReport& remesh);
 
 /// "decomposition": cylinders, interfaces, junctions (counts), order (the cylinder traversal),
 /// faces per cylinder and removed faces.

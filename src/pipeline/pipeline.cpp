@@ -11,6 +11,7 @@
 #include "zipit/param/cylinder_atlas_from_param.hpp"
 #include "zipit/mesh/error.hpp"
 #include "zipit/pipeline/detail/finite_output.hpp"
+#include "zipit/pipeline/detail/intake_remesh.hpp"
 
 namespace zipit {
 
@@ -60,6 +61,7 @@ void PipelineOptions::validate() const {
   check_range(unfold.bed_width, "unfold.bed_width", 0, largest_mm, "a bed width in mm");
   check_range(unfold.bed_height, "unfold.bed_height", 0, largest_mm, "a bed height in mm");
   param.validate();
+  remesh.validate();
   unfold.validate();
   plan.validate();
 }
@@ -135,6 +137,9 @@ PipelineResult run_pipeline(const Mesh& input, const PipelineOptions& o) {
   const auto t0 = Clock::now();
   PipelineResult r;
   scale_to_size(input, o.size_mm, r);
+  const auto t_remesh = Clock::now();
+  r.remesh = detail::remesh_at_intake(r.mesh, o);
+  if (r.remesh.remeshed) r.seconds["remesh"] = seconds_since(t_remesh);
   if (o.labels.empty()) check_auto_k(r.mesh, o.auto_k, o.limits);
   const WorkEstimate estimate = check_work_before_decomposition(r.mesh, o.size_mm, o.width_mm, o.limits);
 

@@ -8,6 +8,7 @@
 
 #include "zipit/atlas/cylinder_atlas.hpp"
 #include "zipit/decompose/decomposition.hpp"
+#include "zipit/mesh/remesh.hpp"
 #include "zipit/plan/fabrication.hpp"
 #include "zipit/param/parameterization.hpp"
 #include "zipit/pipeline/budget.hpp"
@@ -36,6 +37,9 @@ struct PipelineOptions {
   PlanOptions plan;
   /// Bounds on the work, checked before the heavy stages (budget.hpp).
   WorkLimits limits;
+  /// Remeshing of the scaled mesh before decomposition (its edge_length in mm); automatic:
+  /// only when too coarse or uneven for the cylinders and the ribbon (detail/intake_remesh.hpp).
+  RemeshOptions remesh;
   /// The last stage to run; the result's later fields stay empty (`zipit make --stop-after`).
   PipelineStage stop_after = PipelineStage::plan;
   /// Called when a stage starts, with stage_name() of it.
@@ -49,7 +53,8 @@ struct PipelineOptions {
 };
 
 struct PipelineResult {
-  Mesh mesh;               ///< the input scaled to mm
+  Mesh mesh;               ///< the input scaled to mm (and remeshed, when remesh.remeshed)
+  RemeshReport remesh;     ///< what remeshing at intake did
   double scale = 1;        ///< mm per input unit
   Decomposition decomposition;
   Parameterization param;
