@@ -69,8 +69,8 @@ RemeshResult remesh_isotropic(const Mesh& input, double edge_length, const Remes
   const double expected_faces = surface_area(input) / (std::sqrt(3.0) / 4 * edge_length * edge_length);
   if (expected_faces > options.max_faces) {
     throw OptionError("remesh.edge_length",
-                      "an edge length of " + number(edge_length) + " gives about " + number(expected_faces) +
-                          " faces, more than " + number(options.max_faces) + " (remesh.max_faces); give at least " +
+                      "an edge length of " + number(edge_length) + " gives about " + std::to_string(std::llround(expected_faces)) +
+                          " faces, more than " + std::to_string(std::llround(options.max_faces)) + " (remesh.max_faces); give at least " +
                           number(edge_length_for_faces(surface_area(input), options.max_faces)));
   }
 

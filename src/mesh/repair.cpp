@@ -12,6 +12,7 @@
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/shape_predicates.h>
 
 #include "zipit/mesh/detail/triangulate_polygon.hpp"
 #include "zipit/mesh/error.hpp"
@@ -209,7 +210,9 @@ RepairedMesh repair_mesh(PolygonSoup soup, const RepairOptions& options) {
   Mesh mesh;
   PMP::polygon_soup_to_polygon_mesh(soup.points, soup.polygons, mesh);
   const std::size_t faces_before = mesh.number_of_faces();
-  PMP::remove_degenerate_faces(mesh);
+  std::size_t flat = 0; // a flat face may be flipped away, leaving the count as it was
+  for (Face f : mesh.faces()) flat += PMP::is_degenerate_triangle_face(f, mesh);
+  if (flat) PMP::remove_degenerate_faces(mesh);
   std::vector<Face> thin = slivers(mesh, options.sliver_area);
   if (!thin.empty()) {
     const double d = diagonal(mesh);
@@ -219,8 +222,8 @@ RepairedMesh repair_mesh(PolygonSoup soup, const RepairOptions& options) {
     mesh.collect_garbage();
   }
   const std::size_t removed = faces_before - std::min<std::size_t>(faces_before, mesh.number_of_faces());
-  if (!thin.empty() || removed) {
-    repairs.push_back("removed " + plural(thin.size() + removed, "sliver", "slivers") +
+  if (!thin.empty() || flat || removed) {
+    repairs.push_back("removed " + plural(thin.size() + flat, "sliver", "slivers") +
                       " (zero-area faces and zero-length edges; " + std::to_string(faces_before) + " faces -> " +
                       std::to_string(mesh.number_of_faces()) + ")");
   }
