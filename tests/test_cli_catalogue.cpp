@@ -209,11 +209,10 @@ TEST_CASE("cli make: every entry of the bad-input catalogue exits with 2, one li
       {"a file name too long for the system", quoted(d / (std::string(300, 'n') + ".off")) + auto2, "File name too long"},
       {"a symbolic link to a missing file", quoted(d / "dangling.off") + auto2, "which does not exist"},
       {"non-manifold edge (three faces on one edge)", file("fin.off", strip_off(1, {"0.5 0.5 1"}, {"3 1 2 4"})) + auto2,
-       "non-manifold edge (1, 2)"},
+       "connected components"}, // repair splits the edge: the parts it leaves are named
       {"non-manifold vertex (two cones touching at a vertex)",
-       file("bowtie.off", strip_off(2, {"-1 -1 0", "-1 0 0"}, {"3 0 6 7"})) + auto2, "non-manifold vertex 0"},
-      {"zero-area face", file("flat.off", strip_off(2, {"0.5 0 0"}, {"3 0 6 2"})) + auto2, "is degenerate"},
-      {"duplicate faces", file("twice.off", strip_off(3, {}, {"3 2 4 3"})) + auto2, "are duplicates"},
+       file("bowtie.off", strip_off(2, {"-1 -1 0", "-1 0 0"}, {"3 0 6 7"})) + auto2, "connected components"},
+      // Zero-area and duplicate faces are repaired at intake now (tests/test_repair.cpp).
       {"several components",
        file("two.off", "OFF\n6 2 0\n0 0 0\n1 0 0\n0 1 0\n5 0 0\n6 0 0\n5 1 0\n3 0 1 2\n3 3 4 5\n") + auto2,
        "2 connected components"},
