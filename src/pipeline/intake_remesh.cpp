@@ -37,6 +37,7 @@ RemeshReport remesh_at_intake(Mesh& mesh, const PipelineOptions& o) {
   }
   double edge = ro.edge_length;
   if (ro.mode == RemeshMode::automatic) {
+    if (o.auto_k > o.limits.max_auto_k) return report; // refused by check_auto_k(), not remeshed into range
     const double area = CGAL::to_double(CGAL::Polygon_mesh_processing::area(mesh));
     const RemeshDecision d = remesh_need(mesh, ribbon_needs(area, o.auto_k, o.width_mm, o.limits));
     if (d.reason.empty()) return report;
