@@ -41,6 +41,8 @@ add_executable(zipit_tests
   test_sewing_guide.cpp
   test_tape_strip.cpp
   test_cli_outputs.cpp
+  test_repair.cpp
+  test_remesh.cpp
 )
 target_link_libraries(zipit_tests PRIVATE zipit::zipit zipit_openmp_hook Catch2::Catch2)
 target_compile_definitions(zipit_tests PRIVATE ZIPIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -38,6 +38,7 @@ inline PipelineOptions pipeline_options(const MakeArgs& a) {
   o.unfold.margin = a.margin;
   o.plan.seam_allowance = a.seam_allowance;
   o.plan.model = std::filesystem::path(a.mesh).stem().string(); // the sheets' titles
+  o.remesh = parse_remesh(a.remesh);
   std::tie(o.simplify, o.simplify_faces) = parse_simplify(a.simplify);
   if (a.stop_after == "spiral") o.stop_after = PipelineStage::spiral;
   return o;

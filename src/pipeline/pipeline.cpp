@@ -12,6 +12,7 @@
 #include "zipit/mesh/error.hpp"
 #include "zipit/pipeline/detail/finite_output.hpp"
 #include "zipit/pipeline/detail/option_ranges.hpp"
+#include "zipit/pipeline/detail/intake_remesh.hpp"
 
 namespace zipit {
 
@@ -32,6 +33,7 @@ void PipelineOptions::validate() const {
   detail::check_option_ranges(*this);
   if (labels.empty() == (auto_k <= 0)) throw OptionError("labels", "give either labels or auto_k > 0, not both");
   param.validate();
+  remesh.validate();
   unfold.validate();
   plan.validate();
   sewability.validate();
@@ -155,6 +157,9 @@ PipelineResult run_pipeline(const Mesh& input, const PipelineOptions& o) {
   scale_to_size(input, o.size_mm, r);
   simplify_stage(o, r);
   if (r.simplified.faces_after != r.simplified.faces_before) r.seconds["simplify"] = r.simplified.seconds;
+  const auto t_remesh = Clock::now();
+  r.remesh = detail::remesh_at_intake(r.mesh, o);
+  if (r.remesh.remeshed) r.seconds["remesh"] = seconds_since(t_remesh);
   if (o.labels.empty()) check_auto_k(r.mesh, o.auto_k, o.limits);
   const WorkEstimate estimate = check_work_before_decomposition(r.mesh, o.size_mm, o.width_mm, o.limits);
   UnfoldOptions bed = o.unfold; // a bed the seam allowance leaves no room on fails now, not after the work

@@ -10,6 +10,7 @@
 #include "zipit/atlas/cylinder_atlas.hpp"
 #include "zipit/decompose/decomposition.hpp"
 #include "zipit/mesh/simplify.hpp"
+#include "zipit/mesh/remesh.hpp"
 #include "zipit/plan/fabrication.hpp"
 #include "zipit/plan/sewability.hpp"
 #include "zipit/param/parameterization.hpp"
@@ -53,6 +54,9 @@ struct PipelineOptions {
   WorkLimits limits;
   Simplify simplify = Simplify::automatic;
   std::size_t simplify_faces = 0; ///< the target of Simplify::to_faces
+  /// Remeshing of the scaled mesh before decomposition (its edge_length in mm); automatic:
+  /// only when too coarse or uneven for the cylinders and the ribbon (detail/intake_remesh.hpp).
+  RemeshOptions remesh;
   /// The last stage to run; the result's later fields stay empty (`zipit make --stop-after`).
   PipelineStage stop_after = PipelineStage::plan;
   /// Called when a stage starts, with stage_name() of it.
@@ -69,6 +73,8 @@ struct PipelineOptions {
 struct PipelineResult {
   Mesh mesh;               ///< the input scaled to mm (and simplified, see `simplified`)
   SimplifyResult simplified; ///< faces_before == faces_after when the mesh was used as given
+  Mesh mesh;               ///< the input scaled to mm (and remeshed, when remesh.remeshed)
+  RemeshReport remesh;     ///< what remeshing at intake did
   double scale = 1;        ///< mm per input unit
   Decomposition decomposition;
   Parameterization param;
