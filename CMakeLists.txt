@@ -40,7 +40,8 @@ zipit_module(mesh DEPENDS Eigen3::Eigen CGAL::CGAL SOURCES
   src/mesh/read_obj.cpp src/mesh/read_ply.cpp src/mesh/read_stl.cpp src/mesh/eigen_adapters.cpp src/mesh/topology.cpp src/mesh/shapes.cpp)
 zipit_module(decompose DEPENDS zipit::mesh SOURCES
   src/decompose/labels.cpp src/decompose/segmentation_view.cpp src/decompose/decomposition.cpp
-  src/decompose/auto_decompose.cpp src/decompose/interface_copies.cpp)
+  src/decompose/auto_decompose.cpp src/decompose/interface_copies.cpp
+  src/decompose/edge_cuts.cpp src/decompose/shape_extremities.cpp src/decompose/surface_decomposition.cpp)
 # The checked hand-off from the parameterization to the later stages (needs only the mesh, so
 # a caller's own charts go straight to the spiral).
 zipit_module(atlas DEPENDS zipit::mesh SOURCES

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "decompose_outputs.hpp"
+#include "decomposition_input.hpp"
 #include "interrupt.hpp"
 #include "options.hpp"
 #include "report.hpp"
@@ -52,12 +53,35 @@ int run_info(const std::string& mesh_path, bool as_json) {
   return 0;
 }
 
+// report.json's decomposition.cuts: per edge cut its edges and length (mesh units; mm in make).
+json cuts_report(const std::vector<zipit::EdgeCut>& cuts) {
+  json out = json::array();
+  for (const zipit::EdgeCut& c : cuts) {
+    out.push_back({{"name", c.origin}, {"edges", c.vertices.size()}, {"length_mm", c.length}});
+  }
+  return out;
+}
+
+// The cuts as closed 3D polylines on the (cut) mesh, whose first vertices are the input's.
+std::vector<std::vector<Eigen::Vector3d>> cut_polylines(const zipit::Mesh& mesh, const std::vector<zipit::EdgeCut>& cuts) {
+  std::vector<std::vector<Eigen::Vector3d>> out;
+  for (const zipit::EdgeCut& c : cuts) {
+    out.emplace_back();
+    for (zipit::Vertex v : c.vertices) {
+      const zipit::Point_3& p = mesh.point(v);
+      out.back().emplace_back(p.x(), p.y(), p.z());
+    }
+  }
+  return out;
+}
+
 // Writes the labels and the pictures of a segmentation; on failure no output is left behind.
 void write_decomposition_outputs(const zipit::cli::DecompositionOutputs& files, const zipit::Mesh& mesh,
-                                 const std::vector<int>& labels, const std::string& comment) {
+                                 const std::vector<int>& labels, const std::string& comment,
+                                 const std::vector<std::vector<std::size_t>>& cuts) {
   std::vector<fs::path> written;
   try {
-    zipit::write_labels(files.labels, labels, comment);
+    zipit::write_labels(files.labels, labels, comment, cuts);
     written.push_back(files.labels);
     zipit::write_segmentation_svg(files.svg, mesh, labels);
     written.push_back(files.svg);
@@ -72,7 +96,7 @@ void write_decomposition_outputs(const zipit::cli::DecompositionOutputs& files, 
 
 int run_decompose(const std::string& mesh_path, int k, const std::string& labels_in,
                   const std::string& labels_out) {
-  if ((k > 0) == !labels_in.empty()) throw zipit::Error("decompose: give either --auto K or --labels FILE");
+  if ((k != 0) == !labels_in.empty()) throw zipit::Error("decompose: give either --auto [K] or --labels FILE");
   const zipit::cli::DecompositionOutputs outputs = zipit::cli::decomposition_outputs(labels_out);
   if (!labels_out.empty()) {
     for (const fs::path& output : {outputs.labels, outputs.svg, outputs.ply}) {
@@ -81,29 +105,23 @@ int run_decompose(const std::string& mesh_path, int k, const std::string& labels
   }
   const zipit::Mesh mesh = zipit::read_mesh(mesh_path).mesh;
   const auto start = std::chrono::steady_clock::now();
-  std::vector<int> labels;
-  zipit::Decomposition d;
-  if (k > 0) {
-    zipit::check_auto_k(mesh, k, zipit::WorkLimits{});
-    zipit::AutoDecomposition a = zipit::auto_decompose(mesh, k);
-    labels = std::move(a.labels);
-    d = std::move(a.decomposition);
-  } else {
-    labels = zipit::read_labels(labels_in, mesh.number_of_faces());
-    d = zipit::decompose(mesh, labels);
-  }
+  const zipit::SurfaceDecomposition s = zipit::cli::decompose_input(mesh, k, labels_in);
+  const zipit::Decomposition& d = s.decomposition;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << mesh_path << ": " << d.cylinders.size() << " cylinders, " << d.interfaces.size()
             << " interfaces, " << d.junctions.size() << " junctions (" << seconds << " s)\n";
+  for (const std::string& note : s.notes) std::cout << "  note: " << note << "\n";
   for (const zipit::Cylinder& c : d.cylinders) {
     std::cout << "  cylinder " << c.label << ": " << c.faces.size() << " faces, neighbours";
     for (int n : d.adjacency[c.label]) std::cout << " " << n;
     std::cout << ", seam " << c.seam.size() << " vertices\n";
   }
   if (!labels_out.empty()) {
-    write_decomposition_outputs(outputs, mesh, labels,
+    // The pictures show the input mesh (same faces); the labels file carries the cuts.
+    write_decomposition_outputs(outputs, mesh, s.labels,
                                 "zipit decompose " + fs::path(mesh_path).filename().string() +
-                                    (k > 0 ? " --auto " + std::to_string(k) : " --labels " + labels_in));
+                                    zipit::cli::decomposition_args(k, labels_in),
+                                zipit::cut_vertex_indices(s.surface.cuts));
   }
   return 0;
 }
@@ -145,7 +163,7 @@ void write_json_file(const fs::path& path, const json& value) {
 
 int run_param(const std::string& mesh_path, int k, const std::string& labels_path,
               const std::string& solver, const std::string& out_dir, bool quiet) {
-  if ((k > 0) == !labels_path.empty()) throw zipit::Error("param: give either --auto K or --labels FILE");
+  if ((k != 0) == !labels_path.empty()) throw zipit::Error("param: give either --auto [K] or --labels FILE");
   if (out_dir.empty()) throw zipit::Error("param: --out needs a folder name");
   zipit::ParamOptions options;
   options.solver = solver == "slim" ? zipit::ParamSolver::slim : zipit::ParamSolver::newton;
@@ -159,16 +177,12 @@ int run_param(const std::string& mesh_path, int k, const std::string& labels_pat
   }
 
   const auto start = std::chrono::steady_clock::now();
-  const zipit::Mesh mesh = zipit::read_mesh(mesh_path).mesh;
+  const zipit::Mesh input = zipit::read_mesh(mesh_path).mesh;
   const double seconds_read = seconds_since(start);
   const auto start_decomposition = std::chrono::steady_clock::now();
-  zipit::Decomposition d;
-  if (k > 0) {
-    zipit::check_auto_k(mesh, k, zipit::WorkLimits{});
-    d = zipit::auto_decompose(mesh, k).decomposition;
-  } else {
-    d = zipit::decompose(mesh, zipit::read_labels(labels_path, mesh.number_of_faces()));
-  }
+  zipit::SurfaceDecomposition surface = zipit::cli::decompose_input(input, k, labels_path);
+  const zipit::Mesh& mesh = surface.surface.mesh; // cut open along the edge cuts
+  const zipit::Decomposition& d = surface.decomposition;
   const double seconds_decomposition = seconds_since(start_decomposition);
 
   const bool show_progress = !quiet && isatty(fileno(stderr));
@@ -191,9 +205,11 @@ int run_param(const std::string& mesh_path, int k, const std::string& labels_pat
 
   std::vector<int> order(d.cylinders.size());
   std::iota(order.begin(), order.end(), 0);
-  json report{{"input", zipit::cli::input_report(mesh)},
+  json report{{"input", zipit::cli::input_report(input)},
               {"decomposition", zipit::cli::decomposition_report(d, order)},
               {"param", zipit::cli::param_report(param)}};
+  report["decomposition"]["cuts"] = cuts_report(surface.surface.cuts);
+  report["decomposition"]["notes"] = surface.notes;
   report["input"]["file"] = fs::path(mesh_path).filename().string();
 
   StagedOutputDir out(out_dir);
@@ -264,6 +280,8 @@ json make_report(const zipit::cli::MakeArgs& a, const zipit::Mesh& mesh, const z
   report["input"]["file"] = fs::path(a.mesh).filename().string();
   report["input"]["scale_mm_per_unit"] = run.scale;
   report["decomposition"] = zipit::cli::decomposition_report(run.decomposition, run.spiral.order);
+  report["decomposition"]["cuts"] = cuts_report(run.cuts);
+  report["decomposition"]["notes"] = run.decomposition_notes;
   report["param"] = zipit::cli::param_report(run.param);
   report["spiral"] = zipit::cli::spiral_report(run.spiral);
   report["spiral"]["width_mm"] = run.width_mm;
@@ -302,6 +320,7 @@ void write_plan_files(StagedOutputDir& out, const zipit::cli::MakeArgs& a, const
   std::vector<Eigen::Vector3d> curve;
   for (const auto& p : run.spiral.points) curve.push_back(p.position);
   zipit::PreviewInput preview = zipit::preview_input(run.ribbon, curve, run.plan);
+  preview.seams = cut_polylines(run.mesh, run.cuts);
   preview.title = fs::path(a.mesh).filename().string() + ": " + std::to_string(int(std::lround(run.plan.zipper_length / 10)) / 100.0).substr(0, 5) +
                   " m of zipper, " + std::to_string(run.layout.pieces.size()) + " pieces on " +
                   std::to_string(run.layout.sheets) + " sheets";
@@ -313,6 +332,7 @@ void print_make_summary(const zipit::cli::MakeArgs& a, const zipit::PipelineResu
                         const std::vector<std::string>& written) {
   std::cout << a.mesh << ": " << run.decomposition.cylinders.size() << " cylinders, ribbon width "
             << run.width_mm << " mm\n";
+  for (const std::string& note : run.decomposition_notes) std::cout << "  note      " << note << "\n";
   std::cout << "  zipper    " << run.spiral.length / 1000 << " m";
   if (whole_run) {
     std::cout << ", " << run.plan.markers << " markers every " << run.plan.marker_spacing << " mm\n"
@@ -330,14 +350,18 @@ void print_make_summary(const zipit::cli::MakeArgs& a, const zipit::PipelineResu
 }
 
 int run_make(const zipit::cli::MakeArgs& a) {
-  if ((a.auto_k > 0) == !a.labels.empty()) throw zipit::Error("make: give either --auto K or --labels FILE");
+  if ((a.auto_k != 0) == !a.labels.empty()) throw zipit::Error("make: give either --auto [K] or --labels FILE");
   if (a.out.empty()) throw zipit::Error("make: --out needs a folder name");
   zipit::PipelineOptions o = pipeline_options(a);
   zipit::cli::parse_up(a.up); // a bad --up fails now, not after the pipeline
   const auto start = std::chrono::steady_clock::now();
   const zipit::Mesh mesh = zipit::read_mesh(a.mesh).mesh;
   const double seconds_read = seconds_since(start);
-  if (!a.labels.empty()) o.labels = zipit::read_labels(a.labels, mesh.number_of_faces());
+  if (!a.labels.empty()) {
+    zipit::LabelsFile file = zipit::read_labels_file(a.labels, mesh.number_of_faces());
+    o.labels = std::move(file.labels);
+    o.cuts = zipit::make_edge_cuts(mesh, file.cuts);
+  }
   o.validate();
 
   const bool progress = !a.quiet && isatty(fileno(stderr));

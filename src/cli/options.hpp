@@ -69,6 +69,7 @@ inline std::string flag_for_option(const std::string& option) {
       {"width_mm", "--width"},
       {"labels", "--labels"},
       {"auto_k", "--auto"},
+      {"cuts", "--labels"},
       {"spiral.width", "--width"},
       {"spiral.windings", "--windings"},
       {"spiral.order", "--order"},
@@ -113,6 +114,15 @@ struct Options {
   MakeArgs make_args;
 };
 
+/// `--auto [K]`: K cylinders, or without K (-1) as many as the shape asks for. 0 stays "not given".
+inline CLI::Option* add_auto_option(CLI::App& cmd, int& k) {
+  return cmd.add_option("--auto", k, "automatic decomposition into K cylinders; without K, K from the shape "
+                                     "(its boundaries, cut handles and tips)")
+      ->expected(0, 1)
+      ->default_str("-1")
+      ->check(CLI::Range(-1, 1000));
+}
+
 /// Declares every subcommand and option on `app`, bound to `o`.
 inline void add_options(CLI::App& app, Options& o) {
   app.require_subcommand(1);
@@ -130,7 +140,7 @@ inline void add_options(CLI::App& app, Options& o) {
 
   o.decompose_cmd = app.add_subcommand("decompose", "Split a mesh into cylinders; write an editable labels file and pictures");
   o.decompose_cmd->add_option("MESH", o.decompose_mesh, "mesh file")->required();
-  o.decompose_cmd->add_option("--auto", o.auto_k, "automatic decomposition into K cylinders")->check(CLI::Range(1, 1000));
+  add_auto_option(*o.decompose_cmd, o.auto_k);
   o.decompose_cmd->add_option("--labels", o.decompose_labels_in, "check an existing labels file instead");
   o.decompose_cmd->add_option("-o,--output", o.decompose_out,
                                "write NAME.labels (editable) and NAME.labels.svg, NAME.labels.ply (the regions); "
@@ -139,9 +149,7 @@ inline void add_options(CLI::App& app, Options& o) {
   o.param_cmd = app.add_subcommand("param", "Parameterize the cylinders; write param.obj, param.svg and report.json");
   o.param_cmd->add_option("MESH", o.param_mesh, "mesh file")->required();
   auto* param_labels_opt = o.param_cmd->add_option("--labels", o.param_labels, "labels file naming the cylinders");
-  o.param_cmd->add_option("--auto", o.param_k, "automatic decomposition into K cylinders")
-      ->check(CLI::Range(1, 1000))
-      ->excludes(param_labels_opt);
+  add_auto_option(*o.param_cmd, o.param_k)->excludes(param_labels_opt);
   o.param_cmd->add_option("--solver", o.param_solver, "newton (default) or slim")
       ->check(CLI::IsMember({"newton", "slim"}));
   o.param_cmd->add_option("--out", o.param_out, "output folder (default zipit-out)");
@@ -150,9 +158,7 @@ inline void add_options(CLI::App& app, Options& o) {
   o.make_cmd = app.add_subcommand("make", "The whole job: cut plans (sheet-NN.svg/.dxf), ribbon.obj, flat.obj, preview.svg, report.json");
   o.make_cmd->add_option("MESH", o.make_args.mesh, "mesh file")->required();
   auto* make_labels = o.make_cmd->add_option("--labels", o.make_args.labels, "labels file naming the cylinders");
-  o.make_cmd->add_option("--auto", o.make_args.auto_k, "automatic decomposition into K cylinders")
-      ->check(CLI::Range(1, 1000))
-      ->excludes(make_labels);
+  add_auto_option(*o.make_cmd, o.make_args.auto_k)->excludes(make_labels);
   o.make_cmd->add_option("--size", o.make_args.size, "largest side of the model's bounding box, mm (default 500)");
   o.make_cmd->add_option("--width", o.make_args.width, "ribbon width, mm (default: about 10 m of zipper at 500 mm)")
       ->check(positive_number());

@@ -531,8 +531,8 @@ AutoDecomposition auto_decompose(const Mesh& mesh, int k, const AutoDecomposeOpt
   if (topo.genus > 0) {
     throw Error("auto decomposition works on genus-0 surfaces, but this mesh has genus " +
                 std::to_string(topo.genus) + ": cut its " + std::to_string(topo.genus) +
-                " handle(s) open yourself with a labels file (label -1 on a ring of faces around each "
-                "handle, cylinders 0, 1, ... elsewhere) and pass it with --labels");
+                " handle(s) open first (cut_handles(), or auto_decompose_surface() which does it), or "
+                "give a labels file with `cut` lines");
   }
   const std::vector<BoundaryLoop> border = boundary_loops(mesh);
   const int b = int(border.size());

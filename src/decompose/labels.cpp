@@ -78,11 +78,33 @@ int parse_label(const std::string& token, const std::string& source, std::size_t
   return value;
 }
 
+// The rest of a `cut` line: vertex indices, the first possibly repeated at the end.
+LabelsCut parse_cut(std::istringstream& tokens, const std::string& source, std::size_t line) {
+  LabelsCut cut;
+  cut.line = line;
+  cut.origin = source + ", line " + std::to_string(line);
+  const char* const rule = "a cut line is 'cut' and the mesh vertex indices (0, 1, 2, ...) of a closed edge cycle";
+  for (std::string token; tokens >> token;) {
+    const std::string shown = token.size() > 24 ? token.substr(0, 24) + "..." : token;
+    long long value = 0;
+    const auto [stop, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+    if (ec != std::errc() || stop != token.data() + token.size() || value < 0) {
+      throw Error(cut.origin + ": '" + shown + "' is not a vertex index; " + rule);
+    }
+    cut.vertices.push_back(value);
+  }
+  if (cut.vertices.size() > 1 && cut.vertices.front() == cut.vertices.back()) cut.vertices.pop_back();
+  if (cut.vertices.size() < 3) {
+    throw Error(cut.origin + ": a cut needs at least 3 vertices (got " + std::to_string(cut.vertices.size()) + "); " + rule);
+  }
+  return cut;
+}
 
 } // namespace
 
-FaceLabels parse_labels(std::istream& in, std::size_t face_count, const std::string& source_name) {
-  FaceLabels labels;
+LabelsFile parse_labels_file(std::istream& in, std::size_t face_count, const std::string& source_name) {
+  LabelsFile file;
+  FaceLabels& labels = file.labels;
   std::vector<std::size_t> lines; // line of each label, for messages
   const std::size_t expected = std::min<std::size_t>(face_count, std::size_t(1) << 24); // sane reserve
   labels.reserve(expected);
@@ -94,7 +116,12 @@ FaceLabels parse_labels(std::istream& in, std::size_t face_count, const std::str
     ++line_no;
     line.erase(std::min(line.find('#'), line.size()));
     std::istringstream tokens(line);
-    while (tokens >> token) {
+    token.clear();
+    if (tokens >> token && token == "cut") {
+      file.cuts.push_back(parse_cut(tokens, source_name, line_no));
+      continue;
+    }
+    for (bool more = !token.empty(); more; more = bool(tokens >> token)) {
       const int value = parse_label(token, source_name, line_no);
       if (++total > face_count) { // keep counting so the message can say how many there are
         if (!first_extra_line) first_extra_line = line_no;
@@ -120,7 +147,21 @@ FaceLabels parse_labels(std::istream& in, std::size_t face_count, const std::str
                 std::to_string(lines.back()) + ") but" + faces + "; give one label per face");
   }
   check_values(labels, Origin{source_name, &lines});
-  return labels;
+  return file;
+}
+
+FaceLabels parse_labels(std::istream& in, std::size_t face_count, const std::string& source_name) {
+  LabelsFile file = parse_labels_file(in, face_count, source_name);
+  if (!file.cuts.empty()) {
+    throw Error(file.cuts.front().origin + ": a cut line needs the mesh to cut; read the file with read_labels_file()");
+  }
+  return std::move(file.labels);
+}
+
+LabelsFile read_labels_file(const fs::path& path, std::size_t face_count) {
+  detail::check_input_file(path, "labels file");
+  std::ifstream in = detail::open_input_file(path, "labels file");
+  return parse_labels_file(in, face_count, "labels file " + quoted(path));
 }
 
 FaceLabels read_labels(const fs::path& path, std::size_t face_count) {
@@ -130,6 +171,11 @@ FaceLabels read_labels(const fs::path& path, std::size_t face_count) {
 }
 
 void write_labels(const fs::path& path, const FaceLabels& labels, const std::string& comment) {
+  write_labels(path, labels, comment, {});
+}
+
+void write_labels(const fs::path& path, const FaceLabels& labels, const std::string& comment,
+                  const std::vector<std::vector<std::size_t>>& cuts) {
   check_labels(labels, labels.size());
   const int cylinders = *std::max_element(labels.begin(), labels.end()) + 1;
   std::ostringstream out;
@@ -140,6 +186,14 @@ void write_labels(const fs::path& path, const FaceLabels& labels, const std::str
   for (std::string line; std::getline(comment_lines, line);) out << "# " << line << "\n";
   out << "# " << labels.size() << " faces, " << cylinders << " cylinders\n";
   for (int l : labels) out << l << "\n";
+  if (!cuts.empty()) {
+    out << "# edge cuts: 'cut' and a closed cycle of mesh vertex indices; the surface is cut open along each\n";
+  }
+  for (const auto& cut : cuts) {
+    out << "cut";
+    for (std::size_t v : cut) out << " " << v;
+    out << "\n";
+  }
   write_file_atomically(path, out.str(), "labels file");
 }
 

@@ -7,6 +7,7 @@
 #include <CGAL/Polygon_mesh_processing/measure.h>
 
 #include "zipit/decompose/auto_decompose.hpp"
+#include "zipit/decompose/surface_decomposition.hpp"
 #include "zipit/mesh/detail/stats.hpp"
 #include "zipit/param/cylinder_atlas_from_param.hpp"
 #include "zipit/mesh/error.hpp"
@@ -49,7 +50,9 @@ void PipelineOptions::validate() const {
                                       " mm (limits.min_width_mm: the narrowest ribbon that can be cut) and " +
                                       detail::short_number(largest_mm) + " mm (got " + detail::short_number(width_mm) + ")");
   }
-  if (labels.empty() == (auto_k <= 0)) throw OptionError("labels", "give either labels or auto_k > 0, not both");
+  if (auto_k < -1) throw OptionError("auto_k", "must be -1 (pick from the shape) or positive");
+  if (labels.empty() == (auto_k == 0)) throw OptionError("labels", "give either labels or auto_k > 0, not both");
+  if (labels.empty() && !cuts.empty()) throw OptionError("cuts", "edge cuts go with labels; the automatic decomposition cuts handles itself");
   // How many windings fit is a matter of the mesh: check_windings_work() and check_ribbon_widths().
   for (double w : spiral.windings) {
     if (!(w >= 0) || !std::isfinite(w)) {
@@ -96,7 +99,19 @@ void scale_to_size(const Mesh& input, double size_mm, PipelineResult& r) {
 }
 
 void decompose_stage(const PipelineOptions& o, PipelineResult& r) {
-  r.decomposition = o.labels.empty() ? auto_decompose(r.mesh, o.auto_k).decomposition : decompose(r.mesh, o.labels);
+  SurfaceDecomposition s;
+  if (o.labels.empty()) {
+    AutoSurfaceOptions a;
+    a.k = std::max(0, o.auto_k);
+    a.max_k = max_auto_k(r.mesh, o.limits);
+    s = auto_decompose_surface(r.mesh, a);
+  } else {
+    s = decompose_surface(r.mesh, o.labels, o.cuts);
+  }
+  r.mesh = std::move(s.surface.mesh); // the same faces; cut vertices doubled
+  r.cuts = std::move(s.surface.cuts);
+  r.decomposition = std::move(s.decomposition);
+  r.decomposition_notes = std::move(s.notes);
   // Order, windings and passing points can be checked before the long parameterization; a bad
   // order is named as such, before a width is picked from it.
   SpiralOptions early = o.spiral;
@@ -135,7 +150,7 @@ PipelineResult run_pipeline(const Mesh& input, const PipelineOptions& o) {
   const auto t0 = Clock::now();
   PipelineResult r;
   scale_to_size(input, o.size_mm, r);
-  if (o.labels.empty()) check_auto_k(r.mesh, o.auto_k, o.limits);
+  if (o.labels.empty() && o.auto_k > 0) check_auto_k(r.mesh, o.auto_k, o.limits);
   const WorkEstimate estimate = check_work_before_decomposition(r.mesh, o.size_mm, o.width_mm, o.limits);
 
   // Runs one stage, timed under `key`; false once the stage after which to stop has run.

@@ -33,6 +33,7 @@ constexpr double font_px = 13, sheet_gap_px = 20, sheet_caption_px = 20;
 
 const Rgb plain_color{160, 175, 200};
 const Rgb curve_color{25, 25, 25};
+const Rgb seam_color{215, 25, 28};
 const Rgb sheet_fill{242, 242, 242};
 const Rgb sheet_edge{150, 150, 150};
 const Rgb cut_color{220, 0, 0};
@@ -134,6 +135,11 @@ void check_input(const PreviewInput& in) {
                   "; it must be in [0, 1] (0 at the zipper's start, 1 at its end)");
     }
   }
+  for (std::size_t s = 0; s < in.seams.size(); ++s) {
+    for (const auto& p : in.seams[s]) {
+      if (!p.allFinite()) throw Error("preview: seam " + std::to_string(s + 1) + " has a point that is not finite");
+    }
+  }
   for (std::size_t i = 0; i < in.curve.size(); ++i) {
     if (!in.curve[i].allFinite()) throw Error("preview: curve point " + std::to_string(i) + " is not finite");
   }
@@ -156,6 +162,7 @@ void draw_ribbon(std::ostream& out, const PreviewInput& in, const PreviewOptions
     for (Eigen::Index k = 0; k < 3; ++k) points.push_back(in.V.row(in.F(f, k)).transpose());
   }
   points.insert(points.end(), in.curve.begin(), in.curve.end());
+  for (const auto& seam : in.seams) points.insert(points.end(), seam.begin(), seam.end());
   fit(cam, points, x, y, w, h);
 
   // Light from the upper left, behind the eye; |n . light| lights both sides of the ribbon.
@@ -200,6 +207,16 @@ void draw_ribbon(std::ostream& out, const PreviewInput& in, const PreviewOptions
     out << "\"/>\n<circle cx=\"" << num(cam.sx(in.curve.front())) << "\" cy=\"" << num(cam.sy(in.curve.front()))
         << "\" r=\"" << num(2.5 * o.curve_px + 1) << "\" fill=\"" << hex(ramp(0)) << "\" stroke=\"#ffffff\" stroke-width=\"1\"/>\n"
         << "</g>\n";
+  }
+  if (!in.seams.empty()) {
+    out << "<g id=\"seams\" fill=\"none\" stroke=\"" << hex(seam_color) << "\" stroke-width=\""
+        << num(1.5 * o.curve_px + 0.5) << "\" stroke-dasharray=\"6 3\" stroke-linejoin=\"round\">\n";
+    for (const auto& seam : in.seams) {
+      out << "<polygon points=\"";
+      for (std::size_t i = 0; i < seam.size(); ++i) out << (i ? " " : "") << num(cam.sx(seam[i])) << "," << num(cam.sy(seam[i]));
+      out << "\"/>\n";
+    }
+    out << "</g>\n";
   }
 }
 

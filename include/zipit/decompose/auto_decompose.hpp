@@ -34,7 +34,8 @@ struct AutoDecomposition {
 };
 
 /// Splits a genus-0 `mesh` into `k` cylinders (k = 1 gives one tube with two open ends).
-/// Throws zipit::Error for surfaces of higher genus (use a labels file that cuts them open),
+/// Throws zipit::Error for surfaces of higher genus (cut_handles() them first, or call
+/// auto_decompose_surface()),
 /// for k smaller than the number of the mesh's boundary loops, and for k too large for the mesh.
 AutoDecomposition auto_decompose(const Mesh& mesh, int k, const AutoDecomposeOptions& options = {});
 

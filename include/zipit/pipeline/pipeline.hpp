@@ -8,6 +8,7 @@
 
 #include "zipit/atlas/cylinder_atlas.hpp"
 #include "zipit/decompose/decomposition.hpp"
+#include "zipit/decompose/edge_cuts.hpp"
 #include "zipit/plan/fabrication.hpp"
 #include "zipit/param/parameterization.hpp"
 #include "zipit/pipeline/budget.hpp"
@@ -29,7 +30,13 @@ struct PipelineOptions {
   /// Ribbon width in mm; 0 picks default_width().
   double width_mm = 0;
   std::vector<int> labels; ///< per face; empty: automatic decomposition into auto_k cylinders
+  /// Cylinders of the automatic decomposition; -1 picks them from the shape (its boundaries,
+  /// cut handles and tips), 0 with empty labels is an error. A surface of genus > 0 has its
+  /// handles cut first (find_handle_cuts()).
   int auto_k = 0;
+  /// Edge cuts to open before the labels are read (a labels file's `cut` lines), in the input
+  /// mesh's vertices.
+  std::vector<EdgeCut> cuts;
   SpiralOptions spiral;    ///< order, windings, passing points (its width is set from width_mm)
   ParamOptions param;
   UnfoldOptions unfold;
@@ -49,9 +56,11 @@ struct PipelineOptions {
 };
 
 struct PipelineResult {
-  Mesh mesh;               ///< the input scaled to mm
+  Mesh mesh;               ///< the input scaled to mm, cut open along `cuts` (same faces)
   double scale = 1;        ///< mm per input unit
   Decomposition decomposition;
+  std::vector<EdgeCut> cuts;            ///< edge cuts made (given or handle cuts), lengths in mm
+  std::vector<std::string> decomposition_notes; ///< what the decomposition decided (cuts, K)
   Parameterization param;
   CylinderAtlas atlas;     ///< the parameterization as the later stages read it
   double width_mm = 0;     ///< the width used

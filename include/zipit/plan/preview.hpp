@@ -23,6 +23,9 @@ struct PreviewInput {
                                       ///< lies (its colour), or empty for one plain colour
   std::vector<Eigen::Vector3d> curve; ///< the zipper curve in 3D, mm, drawn over the ribbon
   std::vector<PlanSheet> sheets;      ///< the flat plan, drawn beside the 3D view
+  /// Closed curves (mm) where the surface was cut open along edges (handle cuts): seams closed
+  /// by a second zipper or tape, drawn dashed in red over the ribbon, seen through it.
+  std::vector<std::vector<Eigen::Vector3d>> seams;
   std::string title;                  ///< caption on top ("" gives "zipit preview")
 };
 
