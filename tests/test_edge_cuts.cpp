@@ -58,7 +58,7 @@ TEST_CASE("edge_cuts: cutting a torus gives genus 0 and two boundary loops of eq
   CHECK(cuts[0].length < 1.05 * 2 * M_PI * o.minor_radius);
 }
 
-TEST_CASE("edge_cuts: every handle cut lowers the genus (non-contractible, non-separating)", "[edge_cuts][cgal]") {
+TEST_CASE("edge_cuts: every handle cut lowers the genus (non-contractible, non-separating)", "[edge_cuts][cgal][slow]") {
   for (const char* name : {"knot1", "double-torus-example"}) {
     const std::optional<Mesh> found = test::cgal_test_mesh(name);
     if (!found) continue;

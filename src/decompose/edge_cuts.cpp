@@ -272,7 +272,10 @@ std::vector<Vertex> shortest_handle_cycle(const Mesh& surface, const HandleCutOp
   const EdgeWeights wf{&m, &weight};
   CGAL::Surface_mesh_topology::Curves_on_surface_topology<Mesh> topology(m);
   CGAL::Surface_mesh_topology::Path_on_surface<Mesh> best(m);
-  if (m.number_of_vertices() <= options.exhaustive_vertices) {
+  // Every vertex as a base costs a Dijkstra each (minutes on the 2,775-vertex elephant); beyond
+  // 16 times the base points, the farthest-point bases find the same short handles.
+  const std::size_t exhaustive = std::min(options.exhaustive_vertices, 16 * options.base_points);
+  if (m.number_of_vertices() <= exhaustive) {
     best = topology.compute_shortest_non_contractible_cycle(wf);
   } else {
     double best_length = std::numeric_limits<double>::infinity();
