@@ -54,8 +54,9 @@ TEST_CASE("edge_cuts: cutting a torus gives genus 0 and two boundary loops of eq
   CHECK(loops[0].length == Approx(loops[1].length).epsilon(1e-12));
   CHECK(loops[0].length == Approx(cuts[0].length).epsilon(1e-12));
   for (const BoundaryLoop& loop : loops) require_loop_on_input_edges(torus, s, loop);
-  // Short: around the tube (2 pi r), not around the hole (2 pi (R - r) or more).
-  CHECK(cuts[0].length < 1.05 * 2 * M_PI * o.minor_radius);
+  // Short: around the tube (2 pi r, longer on the staggered edges), not around the hole
+  // (2 pi (R - r) or more).
+  CHECK(cuts[0].length < 2 * M_PI * (o.major_radius - o.minor_radius));
 }
 
 TEST_CASE("edge_cuts: every handle cut lowers the genus (non-contractible, non-separating)", "[edge_cuts][cgal][slow]") {
@@ -99,10 +100,9 @@ TEST_CASE("edge_cuts: cuts off mesh edges, repeated, on the border or meeting ar
   const EdgeCut a = make_edge_cut(torus, ids, "cut E");
   REQUIRE_THROWS_WITH(cut_along(torus, {a, a}), Contains("also lies on cut E") && Contains("must not meet"));
   const Mesh tube = make_tube({1.0, 4.0, 12});
-  const Vertex border = boundary_loops(tube)[0].vertices[0];
-  std::vector<long long> around_border;
-  for (Vertex w : ring_around(tube, border)) around_border.push_back(w.idx());
-  REQUIRE_THROWS_WITH(make_edge_cut(tube, around_border, "cut F"), Contains("cut F") && Contains("border"));
+  std::vector<long long> border;
+  for (Vertex w : boundary_loops(tube)[0].vertices) border.push_back(w.idx());
+  REQUIRE_THROWS_WITH(make_edge_cut(tube, border, "cut F"), Contains("cut F") && Contains("border"));
 }
 
 TEST_CASE("labels: cut lines are parsed strictly", "[labels][edge_cuts]") {
