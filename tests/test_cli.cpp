@@ -96,14 +96,15 @@ TEST_CASE("cli: decompose -o NAME cannot collide with the mesh and never replace
 TEST_CASE("cli: bad input exits with 2, one clear line, and writes nothing", "[cli][errors]") {
   test::ScratchDir dir;
   write_mesh(dir / "torus.off", make_torus());
-  SECTION("genus under --auto") {
-    const Run run = zipit_cli("decompose " + (dir / "torus.off").string() + " --auto 3 -o " +
-                                  (dir / "t.labels").string(), dir);
-    CHECK(run.exit_code == 2);
-    CHECK_THAT(run.err, Contains("genus 1") && Contains("--labels"));
-    CHECK(std::count(run.err.begin(), run.err.end(), '\n') == 1);
-    CHECK_FALSE(std::filesystem::exists(dir / "t.labels"));
-    CHECK_FALSE(std::filesystem::exists(dir / "t.labels.svg"));
+  SECTION("genus under --auto: the handle is cut, and the labels file keeps the cut") {
+    const Run run = zipit_cli("decompose " + (dir / "torus.off").string() + " --auto 3 -o " + (dir / "t").string(), dir);
+    REQUIRE(run.exit_code == 0);
+    std::ifstream in(dir / "t.labels");
+    std::stringstream text;
+    text << in.rdbuf();
+    CHECK_THAT(text.str(), Contains("\ncut "));
+    const Run again = zipit_cli("decompose " + (dir / "torus.off").string() + " --labels " + (dir / "t.labels").string(), dir);
+    CHECK(again.exit_code == 0);
   }
   SECTION("missing mesh") {
     const Run run = zipit_cli("info " + (dir / "nope.off").string(), dir);

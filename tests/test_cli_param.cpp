@@ -120,10 +120,11 @@ TEST_CASE("cli param: bad input exits with 2, one line on stderr, and leaves no 
     run = zipit_cli("param " + mesh + " --labels " + (dir / "bad.labels").string() + out, dir);
     CHECK_THAT(run.err, Contains("line 1"));
   }
-  SECTION("genus > 0 under --auto") {
+  SECTION("genus > 0 under --auto: cut open, no refusal") {
     write_mesh(dir / "torus.off", make_torus());
-    run = zipit_cli("param " + (dir / "torus.off").string() + " --auto 3" + out, dir);
-    CHECK_THAT(run.err, Contains("genus 1"));
+    const Run ok = zipit_cli("param " + (dir / "torus.off").string() + " --auto 3 --quiet --out " + (dir / "torus-out").string(), dir);
+    CHECK(ok.exit_code == 0);
+    run = zipit_cli("param " + mesh + " --auto 0" + out, dir); // 0 is neither K nor "from the shape"
   }
   SECTION("unknown solver") {
     run = zipit_cli("param " + mesh + " --labels " + (dir / "t.labels").string() + " --solver lbfgs" + out, dir);
