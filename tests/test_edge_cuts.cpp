@@ -100,8 +100,9 @@ TEST_CASE("edge_cuts: cuts off mesh edges, repeated, on the border or meeting ar
   const EdgeCut a = make_edge_cut(torus, ids, "cut E");
   REQUIRE_THROWS_WITH(cut_along(torus, {a, a}), Contains("also lies on cut E") && Contains("must not meet"));
   const Mesh tube = make_tube({1.0, 4.0, 12});
+  const std::vector<BoundaryLoop> loops = boundary_loops(tube);
   std::vector<long long> border;
-  for (Vertex w : boundary_loops(tube)[0].vertices) border.push_back(w.idx());
+  for (Vertex w : loops[0].vertices) border.push_back(w.idx());
   REQUIRE_THROWS_WITH(make_edge_cut(tube, border, "cut F"), Contains("cut F") && Contains("border"));
 }
 
