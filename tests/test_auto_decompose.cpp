@@ -52,13 +52,13 @@ TEST_CASE("auto_decompose: the open T's ends serve as the three extremities", "[
   REQUIRE_THROWS_WITH(auto_decompose(tee.mesh, 2), Contains("3 open boundaries") && Contains("k >= 3"));
 }
 
-TEST_CASE("auto_decompose: surfaces with handles get the labels-file route", "[auto_decompose][errors]") {
+TEST_CASE("auto_decompose: surfaces with handles are sent to cut_handles or a labels file", "[auto_decompose][errors]") {
   REQUIRE_THROWS_WITH(auto_decompose(make_torus(), 3), Contains("genus 1") && Contains("labels file"));
   for (auto [name, genus] : {std::pair{"elephant", 3}, {"knot", 1}}) {
     const auto file = test::cgal_mesh(name);
     if (file.empty()) continue;
     REQUIRE_THROWS_WITH(auto_decompose(read_mesh(file).mesh, 4),
-                        Contains("genus " + std::to_string(genus)) && Contains("--labels"));
+                        Contains("genus " + std::to_string(genus)) && Contains("cut_handles"));
   }
   REQUIRE_THROWS_WITH(auto_decompose(make_capsule(), 0), Contains("k >= 1"));
   REQUIRE_THROWS_WITH(auto_decompose(make_capsule({1, 1, 8}), 40), Contains("too many"));
