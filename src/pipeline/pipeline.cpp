@@ -7,6 +7,7 @@
 #include <CGAL/Polygon_mesh_processing/measure.h>
 
 #include "zipit/decompose/auto_decompose.hpp"
+#include "zipit/decompose/surface_decomposition.hpp"
 #include "zipit/mesh/detail/stats.hpp"
 #include "zipit/param/cylinder_atlas_from_param.hpp"
 #include "zipit/mesh/error.hpp"
@@ -31,7 +32,9 @@ const char* stage_name(PipelineStage stage) {
 void PipelineOptions::validate() const {
   limits.validate();
   detail::check_option_ranges(*this);
-  if (labels.empty() == (auto_k <= 0)) throw OptionError("labels", "give either labels or auto_k > 0, not both");
+  if (auto_k < -1) throw OptionError("auto_k", "must be -1 (pick from the shape) or positive");
+  if (labels.empty() == (auto_k == 0)) throw OptionError("labels", "give either labels or auto_k > 0, not both");
+  if (labels.empty() && !cuts.empty()) throw OptionError("cuts", "edge cuts go with labels; the automatic decomposition cuts handles itself");
   param.validate();
   remesh.validate();
   unfold.validate();
@@ -112,7 +115,19 @@ void simplify_stage(const PipelineOptions& o, PipelineResult& r) {
 }
 
 void decompose_stage(const PipelineOptions& o, PipelineResult& r) {
-  r.decomposition = o.labels.empty() ? auto_decompose(r.mesh, o.auto_k).decomposition : decompose(r.mesh, o.labels);
+  SurfaceDecomposition s;
+  if (o.labels.empty()) {
+    AutoSurfaceOptions a;
+    a.k = std::max(0, o.auto_k);
+    a.max_k = max_auto_k(r.mesh, o.limits);
+    s = auto_decompose_surface(r.mesh, a);
+  } else {
+    s = decompose_surface(r.mesh, o.labels, o.cuts);
+  }
+  r.mesh = std::move(s.surface.mesh); // the same faces; cut vertices doubled
+  r.cuts = std::move(s.surface.cuts);
+  r.decomposition = std::move(s.decomposition);
+  r.decomposition_notes = std::move(s.notes);
   // Order, windings and passing points can be checked before the long parameterization; a bad
   // order is named as such, before a width is picked from it.
   SpiralOptions early = o.spiral;
@@ -160,7 +175,7 @@ PipelineResult run_pipeline(const Mesh& input, const PipelineOptions& o) {
   const auto t_remesh = Clock::now();
   r.remesh = detail::remesh_at_intake(r.mesh, o);
   if (r.remesh.remeshed) r.seconds["remesh"] = seconds_since(t_remesh);
-  if (o.labels.empty()) check_auto_k(r.mesh, o.auto_k, o.limits);
+  if (o.labels.empty() && o.auto_k > 0) check_auto_k(r.mesh, o.auto_k, o.limits);
   const WorkEstimate estimate = check_work_before_decomposition(r.mesh, o.size_mm, o.width_mm, o.limits);
   UnfoldOptions bed = o.unfold; // a bed the seam allowance leaves no room on fails now, not after the work
   bed.margin = unfold_margin(o);
