@@ -219,8 +219,8 @@ TEST_CASE("budget: more sheets than a plan may have are refused with a bed that 
 
 TEST_CASE("budget: the working resolution follows the ribbon width", "[budget]") {
   const WorkLimits limits;
-  CHECK(working_faces(1e6, 10, limits) == std::size_t(limits.faces_per_width_squared * 1e6 / 100));
-  CHECK(working_faces(1e6, 20, limits) < working_faces(1e6, 10, limits)); // wider: fewer faces
+  CHECK(working_faces(1e5, 10, limits) == std::size_t(limits.faces_per_width_squared * 1e5 / 100));
+  CHECK(working_faces(1e5, 20, limits) < working_faces(1e5, 10, limits)); // wider: fewer faces
   CHECK(working_faces(1e6, 1000, limits) == std::size_t(limits.min_simplified_faces));
   CHECK(working_faces(1e9, 3, limits) == std::size_t(limits.max_faces));
 }
@@ -232,8 +232,11 @@ TEST_CASE("pipeline: a mesh far above the working resolution is simplified, or r
   o.stop_after = PipelineStage::decompose;
   o.limits.min_simplified_faces = 500;
   o.limits.max_faces = double(capsule.number_of_faces()) / 2;
-  SECTION("automatic: simplified to the working resolution, with a note") {
+  SECTION("automatic: far above the working resolution, simplified to it with a note") {
+    o.limits.max_faces = 1e6;
+    o.limits.faces_per_width_squared = 1e-3; // a working resolution of min_simplified_faces
     const PipelineResult r = run_pipeline(capsule, o);
+    CHECK(r.simplified.faces_after <= 502);
     CHECK(r.simplified.faces_before == capsule.number_of_faces());
     CHECK(r.simplified.faces_after == r.mesh.number_of_faces());
     CHECK(double(r.mesh.number_of_faces()) <= o.limits.max_faces);
@@ -245,6 +248,11 @@ TEST_CASE("pipeline: a mesh far above the working resolution is simplified, or r
     o.simplify_faces = 1000;
     const PipelineResult r = run_pipeline(capsule, o);
     CHECK(r.mesh.number_of_faces() <= 1002);
+  }
+  SECTION("automatic: above max_faces, refused with a face count that asks for it") {
+    const Refusal r = refusal([&] { run_pipeline(capsule, o); }, "such as ");
+    CHECK(r.option == "simplify");
+    CHECK(r.suggested <= o.limits.max_faces);
   }
   SECTION("off: refused, naming the option that simplifies") {
     o.simplify = Simplify::off;

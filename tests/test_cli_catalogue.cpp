@@ -240,7 +240,7 @@ TEST_CASE("cli make: every entry of the bad-input catalogue exits with 2, one li
       {"--width 0", t + " --width 0", "--width"},
       {"--width wider than a cylinder", t + " --width 10000", "too wide"},
       {"--bed with no room inside the margin", t + " --bed 10x10", "bed"},
-      {"--bed smaller than one ruling", t + " --bed 20x20", "smaller than one triangle"},
+      {"--bed far too small for the ribbon", t + " --bed 20x20", "limits.max_sheets"},
       {"--bed that is not WxH", t + " --bed banana", "banana"},
       {"--seam-allowance -1", t + " --seam-allowance -1", "--seam-allowance"},
       {"--solver foo", t + " --solver foo", "foo"},

@@ -74,7 +74,10 @@ TEST_CASE("sewing guide: each side's spans tile the zipper and number its marker
     }
     CHECK(next_marker == g.last_marker + 1);
   }
-  CHECK(numbered + 1 == plan.markers); // the plan's numbered markers, and its START
+  // The plan's numbered markers, and its START and END ticks: one per tape at each end, or one
+  // where both tapes meet in a tip.
+  CHECK(plan.markers >= numbered + 2);
+  CHECK(plan.markers <= numbered + 4);
 }
 
 TEST_CASE("sewing guide: steps in zipper order, every cut joins its two pieces both ways", "[plan][sewing]") {

@@ -104,6 +104,13 @@ void simplify_stage(const PipelineOptions& o, PipelineResult& r) {
                                           "simplify it and label it again, or use an automatic decomposition"));
     }
     if (!over && !(double(faces) > limits.far_above_factor * double(working))) return;
+    if (over) {
+      // Simplifying millions of faces takes minutes (a 5M-face sphere: about 2 min of CPU), more
+      // than a run should spend unasked: a count given with --simplify asks for it.
+      refuse_simplify(has + ", more than the " + most + " zipit works through (limits.max_faces); simplifying it " +
+                      "takes minutes, so zipit does that only when asked: give a face count such as " +
+                      std::to_string(working));
+    }
     target = working;
   }
   if (double(faces) > limits.max_input_faces) {
@@ -173,7 +180,13 @@ PipelineResult run_pipeline(const Mesh& input, const PipelineOptions& o) {
   simplify_stage(o, r);
   if (r.simplified.faces_after != r.simplified.faces_before) r.seconds["simplify"] = r.simplified.seconds;
   const auto t_remesh = Clock::now();
-  r.remesh = detail::remesh_at_intake(r.mesh, o);
+  if (r.simplified.faces_after != r.simplified.faces_before && o.remesh.mode == RemeshMode::automatic) {
+    // Simplified to the count the ribbon needs: remeshing would undo it.
+    r.remesh.faces_before = r.remesh.faces_after = r.mesh.number_of_faces();
+    r.remesh.reason = "not remeshed: simplified to the working resolution";
+  } else {
+    r.remesh = detail::remesh_at_intake(r.mesh, o);
+  }
   if (r.remesh.remeshed) r.seconds["remesh"] = seconds_since(t_remesh);
   if (o.labels.empty() && o.auto_k > 0) check_auto_k(r.mesh, o.auto_k, o.limits);
   const WorkEstimate estimate = check_work_before_decomposition(r.mesh, o.size_mm, o.width_mm, o.limits);

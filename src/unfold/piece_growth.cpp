@@ -35,6 +35,9 @@ using Corners = std::array<Eigen::Vector2d, 3>;
 Eigen::Vector2d apex(const Eigen::Vector2d& p, const Eigen::Vector2d& q, double dp, double dq) {
   const Eigen::Vector2d e = q - p;
   const double len = e.norm();
+  // A zero-length edge (two ribbon vertices on one point, as a winding that ends on a loop can
+  // give) leaves the direction free: any point dp from p is exact, and the triangle is degenerate.
+  if (!(len > 1e-12 * std::max({1.0, dp, dq}))) return p + Eigen::Vector2d(dp, 0);
   const Eigen::Vector2d u = e / len, n(-u.y(), u.x());
   const double along = (dp * dp - dq * dq + len * len) / (2 * len);
   const double across = std::sqrt(std::max(0.0, dp * dp - along * along));
