@@ -28,7 +28,8 @@ set(text_input ${root}/src/mesh/error.cpp ${root}/src/mesh/atomic_file.cpp ${roo
     ${root}/src/mesh/text_lines.cpp)
 zipit_fuzzer(fuzz_labels ${root}/src/decompose/labels.cpp ${text_input})
 zipit_fuzzer(fuzz_mesh ${root}/src/mesh/mesh_io.cpp ${root}/src/mesh/mesh_build.cpp ${root}/src/mesh/read_off.cpp
-             ${root}/src/mesh/read_obj.cpp ${root}/src/mesh/read_ply.cpp ${root}/src/mesh/read_stl.cpp ${text_input})
+             ${root}/src/mesh/read_obj.cpp ${root}/src/mesh/read_ply.cpp ${root}/src/mesh/read_stl.cpp
+             ${root}/src/mesh/triangulate_polygon.cpp ${text_input})
 zipit_fuzzer(fuzz_cli_options ${root}/src/mesh/error.cpp ${root}/src/pipeline/option_ranges.cpp)
 if(TARGET CLI11::CLI11)
   target_link_libraries(fuzz_cli_options PRIVATE CLI11::CLI11)

@@ -23,6 +23,14 @@
 #include "zipit/mesh/mesh_io.hpp"
 #include "zipit/mesh/shapes.hpp"
 
+// Budget refusals must come within 2 s (Release); a sanitized build reads and repairs the mesh
+// several times slower, so there the bound only catches work that was not refused early.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr double refusal_seconds = 10;
+#else
+constexpr double refusal_seconds = 2;
+#endif
+
 #ifdef ZIPIT_CLI_PATH
 
 namespace fs = std::filesystem;
@@ -286,7 +294,7 @@ TEST_CASE("cli make: every entry of the bad-input catalogue exits with 2, one li
     const test::Run run = test::zipit_cli("make " + c.args + " --quiet --out " + quoted(out), dir);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     test::check_one_line_error(run, c.phrase);
-    if (c.budget) CHECK(seconds < 2);
+    if (c.budget) CHECK(seconds < refusal_seconds);
     CHECK_FALSE(fs::exists(d / "nested")); // not even the parent folder it would have made
     fs::remove_all(d / "nested");           // so one failure does not spill into the next case
     std::string said = run.err.substr(0, run.err.find('\n'));
@@ -313,7 +321,7 @@ TEST_CASE("cli: --auto above the mesh's bound is refused within 2 s", "[cli][cat
     const auto start = std::chrono::steady_clock::now();
     const std::string out = command == "decompose" ? "" : " --quiet --out " + quoted(dir / "nested" / "out");
     const test::Run run = test::zipit_cli(command + " " + quoted(armadillo) + " --auto 1000" + out, dir);
-    CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < 2);
+    CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < refusal_seconds);
     test::check_one_line_error(run, "--auto: 1000 cylinders are more than this mesh of 52000 faces can be split into: at most 64");
     CHECK_FALSE(fs::exists(dir / "nested"));
   }
