@@ -20,4 +20,12 @@ inline RibbonBoundary strip_boundary(int n, const std::function<Eigen::Vector3d(
   return b;
 }
 
+/// A strip 10 mm wide and 300 mm long, arc length in mm along it.
+inline Ribbon straight_strip() {
+  RibbonBoundary b = strip_boundary(
+      31, [](int i) { return Eigen::Vector3d(10 * i, 0, 0); }, [](int i) { return Eigen::Vector3d(10 * i, 10, 0); });
+  for (RibbonVertex& v : b.cycle) v.arc_length *= 10;
+  return triangulate_ribbon(b);
+}
+
 } // namespace zipit::test

@@ -14,13 +14,7 @@ using namespace zipit;
 
 namespace {
 
-// A strip 10 mm wide and 300 mm long, arc length in mm along it, cut into pieces by a narrow bed.
-Ribbon straight_strip() {
-  RibbonBoundary b = test::strip_boundary(
-      31, [](int i) { return Eigen::Vector3d(10 * i, 0, 0); }, [](int i) { return Eigen::Vector3d(10 * i, 10, 0); });
-  for (RibbonVertex& v : b.cycle) v.arc_length *= 10;
-  return triangulate_ribbon(b);
-}
+using test::straight_strip;
 
 Layout narrow_bed_layout(const Ribbon& ribbon) {
   UnfoldOptions bed;

@@ -14,6 +14,7 @@ using detail::Grid;
 using detail::SheetLines;
 using detail::box_bounds;
 using detail::perp;
+using detail::inside;
 using Box = std::array<Vector2d, 4>;
 
 namespace {
@@ -68,19 +69,6 @@ bool box_meets_segment(const Box& box, const Vector2d& p, const Vector2d& q) {
   }
   if ((q - p).squaredNorm() > 0 && separated(perp(q - p), box.data(), 4, seg, 2)) return false;
   return true;
-}
-
-// Even-odd point in polygon.
-bool inside(const PlanPath& poly, const Vector2d& q) {
-  bool in = false;
-  const std::size_t n = poly.points.size();
-  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
-    const Vector2d &a = poly.points[i], &b = poly.points[j];
-    if ((a.y() > q.y()) != (b.y() > q.y()) && q.x() < (b.x() - a.x()) * (q.y() - a.y()) / (b.y() - a.y()) + a.x()) {
-      in = !in;
-    }
-  }
-  return in;
 }
 
 int place_labels(PlanSheet& sheet, const std::vector<LabelRequest>& requests) {

@@ -10,6 +10,7 @@ namespace zipit {
 
 using Eigen::Vector2d;
 using Box = std::array<Vector2d, 4>;
+using detail::inside;
 
 namespace {
 
@@ -18,19 +19,6 @@ std::string whole(double v) {
   if (std::abs(v - r) < 1e-9) return std::to_string(long(r));
   std::string s = std::to_string(std::round(v * 10) / 10);
   return s.substr(0, s.find('.') + 2);
-}
-
-// Even-odd point in polygon.
-bool inside(const PlanPath& poly, const Vector2d& q) {
-  bool in = false;
-  const std::size_t n = poly.points.size();
-  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
-    const Vector2d &a = poly.points[i], &b = poly.points[j];
-    if ((a.y() > q.y()) != (b.y() > q.y()) && q.x() < (b.x() - a.x()) * (q.y() - a.y()) / (b.y() - a.y()) + a.x()) {
-      in = !in;
-    }
-  }
-  return in;
 }
 
 // Labels and lines laid out around (0, 0) (the block's top-left corner), to be moved as one.

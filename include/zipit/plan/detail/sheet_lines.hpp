@@ -16,6 +16,19 @@ namespace zipit::detail {
 
 inline Eigen::Vector2d perp(const Eigen::Vector2d& d) { return {-d.y(), d.x()}; }
 
+/// Even-odd point in polygon (a piece's outline).
+inline bool inside(const PlanPath& poly, const Eigen::Vector2d& q) {
+  bool in = false;
+  const std::size_t n = poly.points.size();
+  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+    const Eigen::Vector2d &a = poly.points[i], &b = poly.points[j];
+    if ((a.y() > q.y()) != (b.y() > q.y()) && q.x() < (b.x() - a.x()) * (q.y() - a.y()) / (b.y() - a.y()) + a.x()) {
+      in = !in;
+    }
+  }
+  return in;
+}
+
 // Uniform grid of items (segments or boxes) by their bounding boxes.
 class Grid {
 public:
