@@ -33,14 +33,6 @@ namespace {
 
 using zipit::cli::StagedOutputDir;
 
-// Every subcommand reads its mesh through repair at intake (repair.hpp).
-bool keep_largest_component = false;
-
-zipit::RepairedMesh read_input(const std::string& path) {
-  zipit::RepairOptions o;
-  o.largest_component = keep_largest_component;
-  return zipit::read_repaired_mesh(path, o);
-}
 
 json describe(const zipit::BuiltMesh& built) {
   const zipit::TopologySummary t = zipit::topology_summary(built.mesh);
@@ -57,8 +49,8 @@ json describe(const zipit::RepairedMesh& repaired) {
   return info;
 }
 
-int run_info(const std::string& mesh_path, bool as_json) {
-  const zipit::RepairedMesh repaired = read_input(mesh_path);
+int run_info(const std::string& mesh_path, bool as_json, const zipit::RepairOptions& repair) {
+  const zipit::RepairedMesh repaired = zipit::read_repaired_mesh(mesh_path, repair);
   const zipit::BuiltMesh& built = repaired.built;
   const json info = describe(repaired);
   if (as_json) {
@@ -114,7 +106,7 @@ void write_decomposition_outputs(const zipit::cli::DecompositionOutputs& files, 
 }
 
 int run_decompose(const std::string& mesh_path, int k, const std::string& labels_in,
-                  const std::string& labels_out) {
+                  const std::string& labels_out, const zipit::RepairOptions& repair) {
   if ((k != 0) == !labels_in.empty()) throw zipit::Error("decompose: give either --auto [K] or --labels FILE");
   const zipit::cli::DecompositionOutputs outputs = zipit::cli::decomposition_outputs(labels_out);
   if (!labels_out.empty()) {
@@ -122,7 +114,7 @@ int run_decompose(const std::string& mesh_path, int k, const std::string& labels
       zipit::cli::refuse_to_replace_inputs(output, {mesh_path, labels_in});
     }
   }
-  const zipit::Mesh mesh = read_input(mesh_path).built.mesh;
+  const zipit::Mesh mesh = zipit::read_repaired_mesh(mesh_path, repair).built.mesh;
   const auto start = std::chrono::steady_clock::now();
   const zipit::SurfaceDecomposition s = zipit::cli::decompose_input(mesh, k, labels_in);
   const zipit::Decomposition& d = s.decomposition;
@@ -181,7 +173,8 @@ void write_json_file(const fs::path& path, const json& value) {
 }
 
 int run_param(const std::string& mesh_path, int k, const std::string& labels_path,
-              const std::string& solver, const std::string& out_dir, bool quiet, bool force) {
+              const std::string& solver, const std::string& out_dir, bool quiet, bool force,
+              const zipit::RepairOptions& repair) {
   if ((k != 0) == !labels_path.empty()) throw zipit::Error("param: give either --auto [K] or --labels FILE");
   if (out_dir.empty()) throw zipit::Error("param: --out needs a folder name");
   zipit::ParamOptions options;
@@ -196,7 +189,7 @@ int run_param(const std::string& mesh_path, int k, const std::string& labels_pat
   }
 
   const auto start = std::chrono::steady_clock::now();
-  const zipit::Mesh input = read_input(mesh_path).built.mesh;
+  const zipit::Mesh input = zipit::read_repaired_mesh(mesh_path, repair).built.mesh;
   const double seconds_read = seconds_since(start);
   const auto start_decomposition = std::chrono::steady_clock::now();
   zipit::SurfaceDecomposition surface = zipit::cli::decompose_input(input, k, labels_path);
@@ -379,14 +372,14 @@ void warn_unsewable(const zipit::Sewability& s) {
             << ") mm; see report.json's sewability\n";
 }
 
-int run_make(const zipit::cli::MakeArgs& a) {
+int run_make(const zipit::cli::MakeArgs& a, const zipit::RepairOptions& repair) {
   if ((a.auto_k != 0) == !a.labels.empty()) throw zipit::Error("make: give either --auto [K] or --labels FILE");
   if (a.out.empty()) throw zipit::Error("make: --out needs a folder name");
   zipit::PipelineOptions o = zipit::cli::pipeline_options(a);
   zipit::cli::parse_up(a.up); // a bad --up fails now, not after the pipeline
   zipit::cli::check_paper(a.paper);
   const auto start = std::chrono::steady_clock::now();
-  const zipit::RepairedMesh repaired = read_input(a.mesh);
+  const zipit::RepairedMesh repaired = zipit::read_repaired_mesh(a.mesh, repair);
   const zipit::Mesh& mesh = repaired.built.mesh;
   const double seconds_read = seconds_since(start);
   if (!a.labels.empty()) {
@@ -460,13 +453,14 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  keep_largest_component = o.largest_component;
+  zipit::RepairOptions repair; // every subcommand reads its mesh through repair at intake
+  repair.largest_component = o.largest_component;
   try {
-    if (*o.info_cmd) return run_info(o.mesh_path, o.as_json);
+    if (*o.info_cmd) return run_info(o.mesh_path, o.as_json, repair);
     if (*o.shape_cmd) return run_shape(o.shape_name, o.resolution, o.closed, o.shape_out);
-    if (*o.decompose_cmd) return run_decompose(o.decompose_mesh, o.auto_k, o.decompose_labels_in, o.decompose_out);
-    if (*o.make_cmd) return run_make(o.make_args);
-    if (*o.param_cmd) return run_param(o.param_mesh, o.param_k, o.param_labels, o.param_solver, o.param_out, o.param_quiet, o.param_force);
+    if (*o.decompose_cmd) return run_decompose(o.decompose_mesh, o.auto_k, o.decompose_labels_in, o.decompose_out, repair);
+    if (*o.make_cmd) return run_make(o.make_args, repair);
+    if (*o.param_cmd) return run_param(o.param_mesh, o.param_k, o.param_labels, o.param_solver, o.param_out, o.param_quiet, o.param_force, repair);
   } catch (const zipit::OptionError& e) {
     std::cerr << "zipit: " << zipit::cli::flag_for_option(e.option()) << ": " << e.problem() << "\n";
     return 2;
