@@ -92,8 +92,9 @@ void simplify_stage(const PipelineOptions& o, PipelineResult& r) {
                                            "simplify it and label it again, or use an automatic decomposition");
     target = o.simplify_faces;
   } else {
-    const double width = estimate_work(surface_area(r.mesh), faces, o.width_mm).width_mm;
-    const std::size_t working = working_faces(surface_area(r.mesh), width, limits);
+    const double area = surface_area(r.mesh);
+    const double width = estimate_work(area, faces, o.width_mm).width_mm;
+    const std::size_t working = working_faces(area, width, limits);
     const bool over = double(faces) > limits.max_faces;
     if (o.simplify == Simplify::off || !o.labels.empty()) {
       if (!over) return;
@@ -178,9 +179,10 @@ PipelineResult run_pipeline(const Mesh& input, const PipelineOptions& o) {
   PipelineResult r;
   scale_to_size(input, o.size_mm, r);
   simplify_stage(o, r);
-  if (r.simplified.faces_after != r.simplified.faces_before) r.seconds["simplify"] = r.simplified.seconds;
+  const bool simplified = r.simplified.faces_after != r.simplified.faces_before;
+  if (simplified) r.seconds["simplify"] = r.simplified.seconds;
   const auto t_remesh = Clock::now();
-  if (r.simplified.faces_after != r.simplified.faces_before && o.remesh.mode == RemeshMode::automatic) {
+  if (simplified && o.remesh.mode == RemeshMode::automatic) {
     // Simplified to the count the ribbon needs: remeshing would undo it.
     r.remesh.faces_before = r.remesh.faces_after = r.mesh.number_of_faces();
     r.remesh.reason = "not remeshed: simplified to the working resolution";
