@@ -532,9 +532,9 @@ std::vector<Face> ribbon_spine(const Ribbon& ribbon) {
 
 Growth grow_greedy(const Ribbon& ribbon, const GrowthPlan& plan) { return PieceGrowth(ribbon, plan).run(); }
 
-Growth grow_pieces(const Ribbon& ribbon, const UnfoldOptions& options) {
+Growth grow_pieces(const Ribbon& ribbon, const std::vector<Face>& spine, const UnfoldOptions& options) {
   GrowthPlan plan;
-  plan.spine = ribbon_spine(ribbon);
+  plan.spine = spine;
   plan.width = options.bed_width - 2 * options.margin;
   plan.height = options.bed_height - 2 * options.margin;
   if (options.roll_width > 0) {

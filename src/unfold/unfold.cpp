@@ -88,13 +88,14 @@ bool triangles_overlap(const std::array<Eigen::Vector2d, 3>& a, const std::array
 Layout unfold(const Ribbon& ribbon, const UnfoldOptions& options) {
   options.validate();
   if (ribbon.mesh().number_of_faces() == 0) throw Error("the ribbon has no triangles");
-  detail::Growth growth = detail::grow_pieces(ribbon, options);
+  const std::vector<Face> spine = detail::ribbon_spine(ribbon); // shared by the bed's cutting and the unbounded one
+  detail::Growth growth = detail::grow_pieces(ribbon, spine, options);
   Layout layout;
   layout.cuts = std::move(growth.cuts);
   layout.overlap_cuts = growth.overlap_cuts;
   layout.bed_cuts = growth.bed_cuts;
   detail::GrowthPlan unbounded;
-  unbounded.spine = detail::ribbon_spine(ribbon);
+  unbounded.spine = spine;
   unbounded.width = unbounded.height = std::numeric_limits<double>::infinity();
   layout.pieces_unbounded_bed = int(detail::grow_greedy(ribbon, unbounded).pieces.size());
   measure(ribbon, growth.pieces, layout);

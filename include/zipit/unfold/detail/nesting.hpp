@@ -54,8 +54,9 @@ struct GrowthPlan {
 Growth grow_greedy(const Ribbon& ribbon, const GrowthPlan& plan);
 
 /// The fewest pieces (grow_greedy), with slivers shorter than two ribbon widths avoided where
-/// moving cuts between the forward and the backward greedy cuts allows it.
-Growth grow_pieces(const Ribbon& ribbon, const UnfoldOptions& options);
+/// moving cuts between the forward and the backward greedy cuts allows it; `spine` is
+/// ribbon_spine(ribbon).
+Growth grow_pieces(const Ribbon& ribbon, const std::vector<Face>& spine, const UnfoldOptions& options);
 
 /// Places the pieces on sheets (or one roll), keeping each piece's fitting rotation up to half
 /// and quarter turns; sets their sheet, positions (sheet mm, inside the margin) and rotation.
