@@ -25,12 +25,16 @@ export ZIPIT_DATA_DIR="${ZIPIT_DATA_DIR:-${XDG_CACHE_HOME:-$HOME/.cache}/zipit/c
 # Two shards side by side (CI has two cores and the sanitized tests are single-threaded): the
 # test names, alternately, go to two files that Catch2 reads with -f (a comma in a name must be
 # escaped there, or Catch2 splits the name into two specs).
-"$build/tests/zipit_tests" --list-test-names-only "~[slow]" | sed -e '/^$/d' -e 's/,/\\,/g' > "$build/tests.all"
+# Catch2 v2 exits with the number of tests it listed, so listing is never taken as a failure here;
+# the count check below is what catches a listing that went wrong.
+list_tests() { "$build/tests/zipit_tests" --list-test-names-only "$@" || true; }
+list_tests "~[slow]" | sed -e '/^$/d' -e 's/,/\\,/g' > "$build/tests.all"
+[ -s "$build/tests.all" ] || { echo "sanitizers: zipit_tests listed no tests"; exit 1; }
 awk 'NR % 2 == 1' "$build/tests.all" > "$build/tests.shard0"
 awk 'NR % 2 == 0' "$build/tests.all" > "$build/tests.shard1"
 listed=0
 for shard in 0 1; do  # every name must match in its shard, or a test would silently not run
-  listed=$(( listed + $("$build/tests/zipit_tests" -f "$build/tests.shard$shard" --list-test-names-only | sed '/^$/d' | wc -l) ))
+  listed=$(( listed + $(list_tests -f "$build/tests.shard$shard" | sed '/^$/d' | wc -l) ))
 done
 [ "$listed" = "$(wc -l < "$build/tests.all")" ] || { echo "sanitizers: the shards list $listed tests, not $(wc -l < "$build/tests.all")"; exit 1; }
 pids=()
