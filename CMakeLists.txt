@@ -31,6 +31,11 @@ function(zipit_module name)
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(zipit_${name} PUBLIC ${ARG_DEPENDS})
   zipit_target_warnings(zipit_${name})
+  if(name STREQUAL "mesh")  # the first module; every other module depends on it
+    zipit_precompile_headers(zipit_mesh)
+  else()
+    zipit_precompile_headers(zipit_${name} REUSE_FROM zipit_mesh)
+  endif()
   set_property(GLOBAL APPEND PROPERTY ZIPIT_MODULES zipit_${name})
 endfunction()
 
@@ -93,6 +98,7 @@ target_include_directories(zipit PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(zipit PUBLIC zipit::plan zipit::param)
+zipit_precompile_headers(zipit REUSE_FROM zipit_mesh)
 zipit_target_warnings(zipit)
 
 # SuiteSparse CHOLMOD, when found, factorizes the parameterization's Hessians faster than

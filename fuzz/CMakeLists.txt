@@ -30,6 +30,9 @@ zipit_fuzzer(fuzz_labels ${root}/src/decompose/labels.cpp ${text_input})
 zipit_fuzzer(fuzz_mesh ${root}/src/mesh/mesh_io.cpp ${root}/src/mesh/mesh_build.cpp ${root}/src/mesh/read_off.cpp
              ${root}/src/mesh/read_obj.cpp ${root}/src/mesh/read_ply.cpp ${root}/src/mesh/read_stl.cpp
              ${root}/src/mesh/triangulate_polygon.cpp ${text_input})
+# Most of fuzz_mesh's sources include Surface_mesh; parsing it once roughly halves their build.
+target_precompile_headers(fuzz_mesh PRIVATE
+  <CGAL/Exact_predicates_inexact_constructions_kernel.h> <CGAL/Surface_mesh.h> <Eigen/Core> <string> <vector>)
 zipit_fuzzer(fuzz_cli_options ${root}/src/mesh/error.cpp ${root}/src/pipeline/option_ranges.cpp)
 if(TARGET CLI11::CLI11)
   target_link_libraries(fuzz_cli_options PRIVATE CLI11::CLI11)

@@ -48,6 +48,7 @@ add_executable(zipit_tests
 target_link_libraries(zipit_tests PRIVATE zipit::zipit zipit_openmp_hook Catch2::Catch2)
 target_compile_definitions(zipit_tests PRIVATE ZIPIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 zipit_target_warnings(zipit_tests)
+zipit_precompile_headers(zipit_tests)
 if(TARGET zipit_pdf) # plans.pdf read back with poppler (pdfinfo, pdftoppm)
   target_sources(zipit_tests PRIVATE test_plan_pdf.cpp)
   target_link_libraries(zipit_tests PRIVATE zipit::pdf)

@@ -8,6 +8,7 @@ set_target_properties(zipit_cli PROPERTIES OUTPUT_NAME zipit RUNTIME_OUTPUT_DIRE
 target_link_libraries(zipit_cli PRIVATE zipit::zipit zipit_openmp_hook CLI11::CLI11 nlohmann_json::nlohmann_json
                       Threads::Threads)
 zipit_target_warnings(zipit_cli)
+zipit_precompile_headers(zipit_cli)
 if(TARGET zipit_pdf)
   target_link_libraries(zipit_cli PRIVATE zipit::pdf)
   target_compile_definitions(zipit_cli PRIVATE ZIPIT_HAVE_PDF)
