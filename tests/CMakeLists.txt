@@ -44,6 +44,8 @@ add_executable(zipit_tests
   test_cli_outputs.cpp
   test_repair.cpp
   test_remesh.cpp
+  test_up_axis.cpp
+  test_cli_surprises.cpp
 )
 target_link_libraries(zipit_tests PRIVATE zipit::zipit zipit_openmp_hook Catch2::Catch2)
 target_compile_definitions(zipit_tests PRIVATE ZIPIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -86,10 +86,13 @@ TEST_CASE("cli: decompose -o NAME cannot collide with the mesh and never replace
     CHECK_FALSE(fs::exists(dir / "seg.labels.svg"));
     CHECK_FALSE(fs::exists(dir / "link.labels"));
   }
-  SECTION("without -o nothing is written") {
+  SECTION("without -o the files go beside the mesh, the mesh untouched") {
+    const std::string mesh_before = bytes(dir / "mushroom.off");
     const Run run = zipit_cli("decompose " + mesh + " --auto 3", dir);
     CHECK(run.exit_code == 0);
-    CHECK(test::entries(dir.path()) == std::set<std::string>{"mushroom.off", "stdout.txt", "stderr.txt"});
+    CHECK(test::entries(dir.path()) == std::set<std::string>{"mushroom.off", "mushroom.labels", "mushroom.labels.svg",
+                                                             "mushroom.labels.ply", "stdout.txt", "stderr.txt"});
+    CHECK(bytes(dir / "mushroom.off") == mesh_before);
   }
 }
 

@@ -28,6 +28,22 @@ inline DecompositionOutputs decomposition_outputs(const std::filesystem::path& n
   return out;
 }
 
+/// Where `decompose --auto` without -o writes: beside the mesh, STEM.labels, else STEM-2.labels,
+/// STEM-3.labels, ...: the first name none of whose three files exists yet, so nothing is replaced.
+inline std::filesystem::path free_decomposition_name(const std::filesystem::path& mesh) {
+  const std::filesystem::path folder = mesh.parent_path();
+  const std::string stem = mesh.stem().string();
+  for (int k = 1;; ++k) {
+    const std::filesystem::path name = folder / (stem + (k == 1 ? "" : "-" + std::to_string(k)) + ".labels");
+    const DecompositionOutputs files = decomposition_outputs(name);
+    std::error_code ec;
+    const bool taken = std::filesystem::exists(std::filesystem::symlink_status(files.labels, ec)) ||
+                       std::filesystem::exists(std::filesystem::symlink_status(files.svg, ec)) ||
+                       std::filesystem::exists(std::filesystem::symlink_status(files.ply, ec));
+    if (!taken) return name;
+  }
+}
+
 /// Throws zipit::Error when `output` is the same file as one of `inputs` (fs::equivalent, so
 /// links and other spellings of the path count): nothing zipit writes may replace its input.
 inline void refuse_to_replace_inputs(const std::filesystem::path& output,

@@ -19,9 +19,14 @@
 #include "interrupt.hpp"
 #include "maker_outputs.hpp"
 #include "make_options.hpp"
+#include "make_warnings.hpp"
 #include "options.hpp"
+#include "output_folder.hpp"
+#include "plural.hpp"
+#include "progress_line.hpp"
 #include "report.hpp"
 #include "staged_output.hpp"
+#include "up_choice.hpp"
 #include "zipit/mesh/detail/stats.hpp"
 #include "zipit/zipit.hpp"
 
@@ -57,8 +62,9 @@ int run_info(const std::string& mesh_path, bool as_json, const zipit::RepairOpti
     std::cout << info.dump(2) << "\n";
     return 0;
   }
-  std::cout << mesh_path << ": " << info["vertices"] << " vertices, " << info["faces"] << " faces, "
-            << info["boundary_loops"] << " boundary loops, genus " << info["genus"]
+  std::cout << mesh_path << ": " << zipit::cli::count_of(info["vertices"].get<long long>(), "vertex", "vertices") << ", "
+            << zipit::cli::count_of(info["faces"].get<long long>(), "face") << ", "
+            << zipit::cli::count_of(info["boundary_loops"].get<long long>(), "boundary loop") << ", genus " << info["genus"]
             << (info["closed"].get<bool>() ? ", closed" : ", open") << "\n";
   for (const std::string& note : built.report.notes) std::cout << "  note: " << note << "\n";
   return 0;
@@ -108,8 +114,12 @@ void write_decomposition_outputs(const zipit::cli::DecompositionOutputs& files, 
 int run_decompose(const std::string& mesh_path, int k, const std::string& labels_in,
                   const std::string& labels_out, const zipit::RepairOptions& repair) {
   if ((k != 0) == !labels_in.empty()) throw zipit::Error("decompose: give either --auto [K] or --labels FILE");
-  const zipit::cli::DecompositionOutputs outputs = zipit::cli::decomposition_outputs(labels_out);
-  if (!labels_out.empty()) {
+  // --auto without -o writes beside the mesh under a name no file has yet; --labels without -o
+  // only checks the labels.
+  const std::string out_name =
+      !labels_out.empty() || k == 0 ? labels_out : zipit::cli::free_decomposition_name(mesh_path).string();
+  const zipit::cli::DecompositionOutputs outputs = zipit::cli::decomposition_outputs(out_name);
+  if (!out_name.empty()) {
     for (const fs::path& output : {outputs.labels, outputs.svg, outputs.ply}) {
       zipit::cli::refuse_to_replace_inputs(output, {mesh_path, labels_in});
     }
@@ -119,15 +129,17 @@ int run_decompose(const std::string& mesh_path, int k, const std::string& labels
   const zipit::SurfaceDecomposition s = zipit::cli::decompose_input(mesh, k, labels_in);
   const zipit::Decomposition& d = s.decomposition;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::cout << mesh_path << ": " << d.cylinders.size() << " cylinders, " << d.interfaces.size()
-            << " interfaces, " << d.junctions.size() << " junctions (" << seconds << " s)\n";
+  std::cout << mesh_path << ": " << zipit::cli::count_of(d.cylinders.size(), "cylinder") << ", "
+            << zipit::cli::count_of(d.interfaces.size(), "interface") << ", "
+            << zipit::cli::count_of(d.junctions.size(), "junction") << " (" << seconds << " s)\n";
   for (const std::string& note : s.notes) std::cout << "  note: " << note << "\n";
   for (const zipit::Cylinder& c : d.cylinders) {
-    std::cout << "  cylinder " << c.label << ": " << c.faces.size() << " faces, neighbours";
+    std::cout << "  cylinder " << c.label << ": " << zipit::cli::count_of(c.faces.size(), "face") << ", neighbours";
     for (int n : d.adjacency[c.label]) std::cout << " " << n;
-    std::cout << ", seam " << c.seam.size() << " vertices\n";
+    std::cout << ", seam " << zipit::cli::count_of(c.seam.size(), "vertex", "vertices") << "\n";
   }
-  if (!labels_out.empty()) {
+  if (!out_name.empty()) {
+    zipit::cli::create_folder_for(outputs.labels, "-o"); // only now: a refusal leaves no folder behind
     // The pictures show the input mesh (same faces); the labels file carries the cuts.
     write_decomposition_outputs(outputs, mesh, s.labels,
                                 "zipit decompose " + fs::path(mesh_path).filename().string() +
@@ -138,6 +150,10 @@ int run_decompose(const std::string& mesh_path, int k, const std::string& labels
 }
 
 int run_shape(const std::string& name, int resolution, bool closed, const std::string& out) {
+  if (name != "tube" && name != "capsule" && name != "torus" && name != "t") {
+    throw zipit::Error("unknown shape '" + name + "'; choose tube, capsule, torus or t");
+  }
+  zipit::cli::create_folder_for(out, "-o");
   zipit::Mesh mesh;
   if (name == "tube") mesh = zipit::make_tube({1.0, 4.0, resolution});
   else if (name == "capsule") mesh = zipit::make_capsule({1.0, 2.0, resolution});
@@ -200,8 +216,9 @@ int run_param(const std::string& mesh_path, int k, const std::string& labels_pat
   const bool show_progress = !quiet && isatty(fileno(stderr));
   if (show_progress) {
     options.progress = [](const zipit::ParamProgress& p) {
-      std::fprintf(stderr, "\rparam: iteration %4d  energy %.6f", p.iteration, p.energy);
-      std::fflush(stderr);
+      char line[96];
+      std::snprintf(line, sizeof line, "param: iteration %4d  energy %.6f", p.iteration, p.energy);
+      zipit::cli::show_progress_line(stderr, line);
     };
   }
   const auto start_param = std::chrono::steady_clock::now();
@@ -235,8 +252,8 @@ int run_param(const std::string& mesh_path, int k, const std::string& labels_pat
   write_json_file(out.file("report.json"), report);
   out.commit();
   if (!quiet) {
-    std::cout << mesh_path << ": " << d.cylinders.size() << " cylinders, " << param.solver << " "
-              << param.iterations << " iterations, energy " << param.initial_energy << " -> "
+    std::cout << mesh_path << ": " << zipit::cli::count_of(d.cylinders.size(), "cylinder") << ", " << param.solver << " "
+              << zipit::cli::count_of(param.iterations, "iteration") << ", energy " << param.initial_energy << " -> "
               << param.energy << ", " << param.flipped << " flipped\n"
               << "wrote param.obj, param.svg, report.json into " << out_dir << "\n";
   }
@@ -258,12 +275,12 @@ void show_progress(zipit::PipelineOptions& o) {
     while (k < 6 && stage != stages[k]) ++k;
     std::string bar(std::size_t(k), '#');
     bar.resize(6, '.');
-    std::fprintf(stderr, "\r[%s] %-10s                              ", bar.c_str(), stage.c_str());
-    std::fflush(stderr);
+    zipit::cli::show_progress_line(stderr, "[" + bar + "] " + stage);
   };
   o.param.progress = [](const zipit::ParamProgress& p) {
-    std::fprintf(stderr, "\r[#.....] param      iteration %4d  energy %.6f", p.iteration, p.energy);
-    std::fflush(stderr);
+    char line[96];
+    std::snprintf(line, sizeof line, "[#.....] param      iteration %4d  energy %.6f", p.iteration, p.energy);
+    zipit::cli::show_progress_line(stderr, line);
   };
 }
 
@@ -309,7 +326,7 @@ void write_curve_files(StagedOutputDir& out, const zipit::PipelineResult& run, s
 
 // The sheets (SVG + DXF), ribbon.obj, flat.obj and preview.svg.
 void write_plan_files(StagedOutputDir& out, const zipit::cli::MakeArgs& a, const zipit::PipelineResult& run,
-                      std::vector<std::string>& written) {
+                      const zipit::cli::UpChoice& up, std::vector<std::string>& written) {
   const int sheets = int(run.plan.sheets.size());
   for (int k = 0; k < sheets; ++k) {
     zipit::write_sheet_svg(out.file(sheet_name(k, sheets, "svg")), run.plan.sheets[std::size_t(k)]);
@@ -319,32 +336,32 @@ void write_plan_files(StagedOutputDir& out, const zipit::cli::MakeArgs& a, const
   zipit::write_ribbon_obj(out.file("ribbon.obj"), run.ribbon);
   zipit::write_flat_obj(out.file("flat.obj"), run.layout);
   zipit::PreviewOptions preview_options;
-  preview_options.up = zipit::cli::parse_up(a.up);
+  preview_options.up = up.up;
   std::vector<Eigen::Vector3d> curve;
   for (const auto& p : run.spiral.points) curve.push_back(p.position);
   zipit::PreviewInput preview = zipit::preview_input(run.ribbon, curve, run.plan);
   preview.seams = cut_polylines(run.mesh, run.cuts);
   preview.title = fs::path(a.mesh).filename().string() + ": " + std::to_string(int(std::lround(run.plan.zipper_length / 10)) / 100.0).substr(0, 5) +
-                  " m of zipper, " + std::to_string(run.layout.pieces.size()) + " pieces on " +
-                  std::to_string(run.layout.sheets) + " sheets";
+                  " m of zipper, " + zipit::cli::count_of(run.layout.pieces.size(), "piece") + " on " +
+                  zipit::cli::count_of(run.layout.sheets, "sheet");
   zipit::write_preview_svg(out.file("preview.svg"), preview, preview_options);
   written.insert(written.end(), {"ribbon.obj", "flat.obj", "preview.svg"});
 }
 
 void print_make_summary(const zipit::cli::MakeArgs& a, const zipit::PipelineResult& run, bool whole_run,
                         const std::vector<std::string>& written) {
-  std::cout << a.mesh << ": " << run.decomposition.cylinders.size() << " cylinders, ribbon width "
+  std::cout << a.mesh << ": " << zipit::cli::count_of(run.decomposition.cylinders.size(), "cylinder") << ", ribbon width "
             << run.width_mm << " mm\n";
   if (!run.simplified.note.empty()) std::cout << "  note      " << run.simplified.note << "\n";
   for (const std::string& note : run.decomposition_notes) std::cout << "  note      " << note << "\n";
   std::cout << "  zipper    " << run.spiral.length / 1000 << " m";
   if (whole_run) {
-    std::cout << ", " << run.plan.markers << " markers every " << run.plan.marker_spacing << " mm\n"
+    std::cout << ", " << zipit::cli::count_of(run.plan.markers, "marker") << " every " << run.plan.marker_spacing << " mm\n"
               << "  pieces    " << run.layout.pieces.size() << " (no bed gives fewer than "
               << run.layout.pieces_unbounded_bed << ") on "
               << (a.roll > 0 ? "a roll " + std::to_string(std::lround(a.roll)) + " mm wide, " +
                                    std::to_string(std::lround(run.layout.roll_length)) + " mm of it"
-                             : std::to_string(run.layout.sheets) + " sheets of " + a.bed + " mm")
+                             : zipit::cli::count_of(run.layout.sheets, "sheet") + " of " + a.bed + " mm")
               << " (" << std::lround(100 * run.layout.utilization) << "% used)\n"
               << "  distance  " << run.ribbon_metrics.hausdorff << " mm at most from the input ("
               << 100 * run.ribbon_metrics.hausdorff / run.ribbon_metrics.bbox_diagonal << "% of its diagonal), "
@@ -376,7 +393,7 @@ int run_make(const zipit::cli::MakeArgs& a, const zipit::RepairOptions& repair) 
   if ((a.auto_k != 0) == !a.labels.empty()) throw zipit::Error("make: give either --auto [K] or --labels FILE");
   if (a.out.empty()) throw zipit::Error("make: --out needs a folder name");
   zipit::PipelineOptions o = zipit::cli::pipeline_options(a);
-  zipit::cli::parse_up(a.up); // a bad --up fails now, not after the pipeline
+  zipit::cli::check_up(a.up); // a bad --up fails now, not after the pipeline
   zipit::cli::check_paper(a.paper);
   const auto start = std::chrono::steady_clock::now();
   const zipit::RepairedMesh repaired = zipit::read_repaired_mesh(a.mesh, repair);
@@ -406,10 +423,12 @@ int run_make(const zipit::cli::MakeArgs& a, const zipit::RepairOptions& repair) 
   const bool whole_run = o.stop_after == zipit::PipelineStage::plan;
   json report = make_report(a, mesh, run, whole_run);
   zipit::cli::add_intake_report(report["input"], repaired.repairs, run.remesh);
+  const zipit::cli::UpChoice up = zipit::cli::choose_up(a.up, mesh);
+  report["input"]["up"] = zipit::cli::up_report(up);
   std::vector<std::string> written;
   write_curve_files(out, run, written);
   if (whole_run) {
-    write_plan_files(out, a, run, written);
+    write_plan_files(out, a, run, up, written);
     report.update(zipit::cli::write_maker_files(out, a, run, written));
   }
   json seconds{{"read", seconds_read}};
@@ -430,8 +449,10 @@ int run_make(const zipit::cli::MakeArgs& a, const zipit::RepairOptions& repair) 
                 << ")\n";
     }
     print_make_summary(a, run, whole_run, written);
+    std::cout << "  up        " << up.axis << (up.detected ? " (detected; --up AXIS to change)" : " (--up)") << "\n";
   }
   if (whole_run) warn_unsewable(run.sewability);
+  for (const std::string& w : zipit::cli::make_warnings(a, run, whole_run)) std::cerr << "zipit: warning: " << w << "\n";
   return 0;
 }
 
@@ -444,6 +465,7 @@ int main(int argc, char** argv) {
 
   zipit::cli::Options o;
   zipit::cli::add_options(app, o);
+  app.set_version_flag("--version", std::string("zipit ") + ZIPIT_VERSION);
 
   try {
     app.parse(argc, argv);

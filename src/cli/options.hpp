@@ -34,7 +34,8 @@ inline std::pair<double, double> parse_bed(const std::string& text) {
   throw zipit::Error("--bed '" + text + "' is not a bed size; write it as WIDTHxHEIGHT in mm, e.g. 600x400");
 }
 
-// "z", "-y", ... -> that unit axis: the model's up direction in the preview.
+// "z", "-y", ... -> that unit axis: the model's up direction in the preview ("auto" is resolved
+// with the mesh: up_choice.hpp).
 inline Eigen::Vector3d parse_up(const std::string& text) {
   const bool minus = !text.empty() && text[0] == '-';
   const std::string axis = minus ? text.substr(1) : text;
@@ -42,7 +43,7 @@ inline Eigen::Vector3d parse_up(const std::string& text) {
   if (axis == "x") up.x() = 1;
   else if (axis == "y") up.y() = 1;
   else if (axis == "z") up.z() = 1;
-  else throw zipit::Error("--up '" + text + "' is not an axis; give x, y or z, or -x, -y, -z for upside down");
+  else throw zipit::Error("--up '" + text + "' is not an axis; give auto, x, y or z, or -x, -y, -z for upside down");
   return minus ? Eigen::Vector3d(-up) : up;
 }
 
@@ -118,7 +119,7 @@ struct MakeArgs {
   int auto_k = 0;
   double size = 500, width = 0, seam_allowance = 0;
   double roll = 0, margin = 5; // --roll WIDTH (0: sheets of --bed), --margin MM
-  std::string up = "z"; // the model's up axis, for the preview
+  std::string up = "auto"; // the model's up axis for the pictures; auto: detect_up_axis()
   std::vector<int> order;
   std::vector<double> windings, passing;
   bool quiet = false;
@@ -178,8 +179,9 @@ inline void add_options(CLI::App& app, Options& o) {
   o.decompose_cmd->add_option("--labels", o.decompose_labels_in, "check an existing labels file instead");
   o.decompose_cmd->add_flag("--largest-component", o.largest_component, "keep the largest connected part of the mesh");
   o.decompose_cmd->add_option("-o,--output", o.decompose_out,
-                               "write NAME.labels (editable) and NAME.labels.svg, NAME.labels.ply (the regions); "
-                               "never over an input. Without -o nothing is written");
+                               "write NAME.labels (editable) and NAME.labels.svg, NAME.labels.ply (the regions), "
+                               "creating NAME's folder; never over an input. Without -o, --auto writes beside the mesh "
+                               "as MESH.labels (or MESH-2.labels, ...: the first name not taken) and --labels writes nothing");
 
   o.param_cmd = app.add_subcommand("param", "Parameterize the cylinders; write param.obj, param.svg and report.json");
   o.param_cmd->add_option("MESH", o.param_mesh, "mesh file")->required();
@@ -218,7 +220,7 @@ inline void add_options(CLI::App& app, Options& o) {
                          "auto (default: a mesh far finer than the ribbon needs is simplified, with a note), "
                          "off, or a face count to simplify to");
   o.make_cmd->add_option("--solver", o.make_args.solver, "newton (default) or slim")->check(CLI::IsMember({"newton", "slim"}));
-  o.make_cmd->add_option("--up", o.make_args.up, "the model's up axis in preview.svg: x, y, z (default), -x, -y, -z");
+  o.make_cmd->add_option("--up", o.make_args.up, "the model's up axis in preview.svg: auto (default: the side it stands on most stably), x, y, z, -x, -y, -z");
   o.make_cmd->add_option("--stop-after", o.make_args.stop_after, "spiral: write only the curve (spiral.obj, spiral.svg)")
       ->check(CLI::IsMember({"spiral"}));
   o.make_cmd->add_option("--out", o.make_args.out, "output folder (default zipit-out)");
