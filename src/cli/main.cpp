@@ -381,7 +381,7 @@ void warn_unsewable(const zipit::Sewability& s) {
   std::map<std::string, int> count;
   for (const zipit::SewabilityViolation& v : s.violations) ++count[v.kind];
   const zipit::SewabilityViolation& v = s.violations.front();
-  std::cerr << "zipit: warning: " << s.violations.size() << " sewability violations (";
+  std::cerr << "zipit: warning: " << zipit::cli::count_of(s.violations.size(), "sewability violation") << " (";
   bool first = true;
   for (const auto& [kind, n] : count) std::cerr << (first ? "" : ", ") << n << " " << kind, first = false;
   std::cerr << "), e.g. " << v.kind << " " << v.value << " mm < " << v.bound << " mm on P" << v.piece << ", sheet "
