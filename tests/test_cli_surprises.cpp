@@ -34,7 +34,8 @@ void replay_terminal(const std::string& bytes, Check check) {
   for (std::size_t i = 0; i < bytes.size(); ++i) {
     const char c = bytes[i];
     if (c == '\r' || c == '\n') {
-      check(line, cursor);
+      // A terminal's "\r\n" (a pty turns each \n into it) is one line end, checked at its \r.
+      if (!(c == '\n' && i > 0 && bytes[i - 1] == '\r')) check(line, cursor);
       cursor = 0;
       if (c == '\n') line.clear();
     } else if (c == '\x1b' && bytes.compare(i, 3, "\x1b[K") == 0) {
@@ -76,10 +77,12 @@ std::set<std::string> flags_in(const std::string& text) {
 // The lines of the README's command-line block that belong to `zipit SUBCOMMAND` (its first
 // line and the indented lines after it), comments after '#' left out.
 std::string readme_usage(const std::string& readme, const std::string& subcommand) {
-  const std::size_t block = readme.find("## Command line\n\n```sh\n");
+  const std::string marker = "## Command line\n\n```sh\n";
+  const std::size_t block = readme.find(marker);
   REQUIRE(block != std::string::npos);
-  const std::size_t end = readme.find("```\n", block + 24);
-  std::istringstream in(readme.substr(block + 24, end - block - 24));
+  const std::size_t start = block + marker.size(), end = readme.find("```\n", start);
+  REQUIRE(end != std::string::npos);
+  std::istringstream in(readme.substr(start, end - start));
   std::string usage;
   bool inside = false;
   for (std::string line; std::getline(in, line);) {
