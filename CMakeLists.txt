@@ -63,7 +63,15 @@ zipit_module(unfold DEPENDS zipit::ribbon SOURCES
 zipit_module(plan DEPENDS zipit::unfold zipit::decompose SOURCES
   src/plan/param_view.cpp src/plan/cut_plan.cpp src/plan/preview.cpp src/plan/fabrication.cpp
   src/plan/zipper_metrics.cpp src/plan/sewing_guide.cpp src/plan/tape_strip.cpp src/plan/sewability.cpp
-  src/plan/label_layout.cpp src/plan/sheet_furniture.cpp)
+  src/plan/label_layout.cpp src/plan/sheet_furniture.cpp src/plan/viewer_page.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/viewer_template.cpp)
+# viewer.html's template stays an editable HTML/JS file; the build embeds it as a string.
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/viewer_template.cpp
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${PROJECT_SOURCE_DIR}/src/plan/viewer/viewer.html
+          -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/generated/viewer_template.cpp -DNAME=viewer_template_text
+          -P ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
+  DEPENDS ${PROJECT_SOURCE_DIR}/src/plan/viewer/viewer.html ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
+  COMMENT "Embedding src/plan/viewer/viewer.html")
 
 # plans.pdf (zipit::pdf) needs cairo; without it zipit builds, and `make` writes no PDF.
 option(ZIPIT_WITH_PDF "Build zipit::pdf (plans.pdf) when cairo is found" ON)

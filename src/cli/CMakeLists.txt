@@ -3,7 +3,7 @@ find_package(nlohmann_json 3.9 REQUIRED)
 find_package(Threads REQUIRED)
 
 add_executable(zipit_cli main.cpp report.cpp pieces_report.cpp staged_output.cpp output_manifest.cpp maker_outputs.cpp
-               interrupt.cpp)
+               interrupt.cpp viewer_output.cpp)
 set_target_properties(zipit_cli PROPERTIES OUTPUT_NAME zipit RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_link_libraries(zipit_cli PRIVATE zipit::zipit zipit_openmp_hook CLI11::CLI11 nlohmann_json::nlohmann_json
                       Threads::Threads)

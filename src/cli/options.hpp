@@ -127,6 +127,7 @@ struct MakeArgs {
   bool force = false; // write into an --out that holds files zipit did not write
   std::string simplify = "auto"; // auto, off or a face count (parse_simplify)
   std::string remesh = "auto"; // auto, off or an edge length in mm
+  bool no_viewer = false; // --no-viewer: no viewer.html
 };
 
 struct Options {
@@ -228,6 +229,7 @@ inline void add_options(CLI::App& app, Options& o) {
   o.make_cmd->add_option("--remesh", o.make_args.remesh,
                          "auto (default: only a mesh too coarse or uneven for the ribbon), off, or an edge length in mm");
   o.make_cmd->add_flag("--largest-component", o.largest_component, "keep the largest connected part of the mesh");
+  o.make_cmd->add_flag("--no-viewer", o.make_args.no_viewer, "write no viewer.html (the interactive 3D and plan page)");
 }
 
 } // namespace zipit::cli

@@ -1,0 +1,27 @@
+#include "viewer_output.hpp"
+
+#include <filesystem>
+
+#include "zipit/plan/viewer_page.hpp"
+
+namespace zipit::cli {
+
+nlohmann::json write_viewer_file(StagedOutputDir& out, const MakeArgs& a, const PipelineResult& run,
+                                 const std::vector<std::vector<Eigen::Vector3d>>& handle_cuts,
+                                 std::vector<std::string>& written) {
+  if (a.no_viewer) return nullptr;
+  ViewerInput in = viewer_input(run.ribbon, run.layout, run.plan);
+  set_viewer_ghost(in, run.mesh);
+  in.handle_cuts = handle_cuts;
+  in.up = parse_up(a.up);
+  in.title = std::filesystem::path(a.mesh).filename().string();
+  const std::filesystem::path path = out.file("viewer.html");
+  write_viewer_html(path, in);
+  written.push_back("viewer.html");
+  return {{"file", "viewer.html"},
+          {"bytes", std::filesystem::file_size(path)},
+          {"pieces", in.pieces.size()},
+          {"ghost_faces", in.ghost_F.rows()}};
+}
+
+} // namespace zipit::cli
