@@ -57,6 +57,7 @@ if(TARGET zipit_cli)
   add_dependencies(zipit_tests zipit_cli)
   find_package(nlohmann_json 3.9 REQUIRED) # the CLI tests read report.json
   target_link_libraries(zipit_tests PRIVATE nlohmann_json::nlohmann_json)
+  target_sources(zipit_tests PRIVATE test_viewer_page.cpp) # reads the page's JSON back
 endif()
 
 # Real meshes from Debian's libcgal-demo, cached outside the source tree. The fetch runs as a
@@ -101,4 +102,15 @@ if(TARGET zipit_cli)
            COMMAND ${CMAKE_COMMAND} -E env ZIPIT_DATA_DIR=${ZIPIT_DATA_DIR}
                    ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/reference/make_reference.py $<TARGET_FILE:zipit_cli>)
   set_tests_properties(make_reference PROPERTIES FIXTURES_REQUIRED cgal_meshes TIMEOUT 300)
+endif()
+
+# viewer.html in a real browser (headless Chromium over the DevTools pipe): no console error, the
+# canvas not blank, the zip slider at 0.5 shows about half the ribbon, select(3) highlights P3 in
+# both views. Fails with a message where Chromium is missing (scripts/install-deps.sh installs it).
+if(TARGET zipit_cli)
+  add_test(NAME viewer_browser
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_browser_test.py
+                   $<TARGET_FILE:zipit_cli> ${PROJECT_SOURCE_DIR}/data/t_shape.off
+                   ${PROJECT_SOURCE_DIR}/data/t_shape.labels ${CMAKE_CURRENT_BINARY_DIR}/viewer-out)
+  set_tests_properties(viewer_browser PROPERTIES TIMEOUT 120)
 endif()

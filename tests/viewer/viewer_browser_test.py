@@ -59,8 +59,10 @@ def read_png(data):
         if f == 1:
             for i in range(bpp, stride):
                 line[i] = (line[i] + line[i - bpp]) & 255
-        elif f == 2:
-            line = bytearray((a + b) & 255 for a, b in zip(line, prev))
+        elif f == 2:  # bytewise (a + b) mod 256 on the whole row at once, as big integers
+            a, b = int.from_bytes(line, "little"), int.from_bytes(prev, "little")
+            low = int.from_bytes(b"\x7f" * stride, "little")
+            line = bytearray((((a & low) + (b & low)) ^ ((a ^ b) & ~low & ((1 << (8 * stride)) - 1))).to_bytes(stride, "little"))
         elif f == 3:
             for i in range(stride):
                 left = line[i - bpp] if i >= bpp else 0
@@ -89,6 +91,30 @@ def pixels(png, box):
 
 def saturated(rgb):
     return max(rgb) - min(rgb) > 50
+
+
+def hue_distance(a, b):
+    d = abs(a - b)
+    return min(d, 360 - d)
+
+
+def count(png, box, colour=None):
+    """In one pass over box: coloured (saturated) pixels, non-white pixels, pixels within 6 of
+    `colour` per channel and coloured pixels within 20 degrees of its hue."""
+    coloured = nonwhite = near = same_hue = 0
+    hue = hue_of(colour) if colour else None
+    for r, g, b in pixels(png, box):
+        if r != 255 or g != 255 or b != 255:
+            nonwhite += 1
+        hi, lo = max(r, g, b), min(r, g, b)
+        if hi - lo > 50:
+            coloured += 1
+            if colour:
+                if abs(r - colour[0]) <= 6 and abs(g - colour[1]) <= 6 and abs(b - colour[2]) <= 6:
+                    near += 1
+                if hue_distance(hue_of((r, g, b)), hue) < 20:
+                    same_hue += 1
+    return coloured, nonwhite, near, same_hue
 
 
 # ---- the DevTools protocol over a pipe
@@ -196,7 +222,7 @@ class Browser:
     def screenshot(self):
         # Two animation frames first, so what the last call drew is composited.
         self.evaluate("new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
-        return base64.b64decode(self.call("Page.captureScreenshot", {"format": "png"})["data"])
+        return base64.b64decode(self.call("Page.captureScreenshot", {"format": "png", "optimizeForSpeed": True})["data"])
 
     def console_errors(self):
         out = []
@@ -248,7 +274,7 @@ def main():
           "report.json does not name viewer.html")
     print("viewer.html: %d bytes, %d pieces" % (os.path.getsize(page), report["viewer"]["pieces"]))
 
-    width, height = 1400, 800
+    width, height = 1000, 600
     browser = Browser(chromium, width, height)
     try:
         browser.open_page(width, height)
@@ -272,8 +298,8 @@ def main():
 
         full = shot("zip-1")
         area3 = (rect3[2] - rect3[0]) * (rect3[3] - rect3[1])
-        ribbon_full = sum(1 for p in pixels(full, rect3) if saturated(p))
-        plan_full = sum(1 for p in pixels(full, rect2) if p != (255, 255, 255))
+        ribbon_full = count(full, rect3)[0]
+        plan_full = count(full, rect2)[1]
         print("zip 1: %d coloured pixels of %d in the 3D view, %d non-white in the plan, %d of %d faces"
               % (ribbon_full, area3, plan_full, state["faces_shown"], state["faces"]))
         check(ribbon_full > 0.02 * area3, "the 3D view is blank (%d coloured pixels)" % ribbon_full)
@@ -281,14 +307,14 @@ def main():
 
         half_state = browser.evaluate("window.zipit.setZip(0.5), window.zipit.state()")
         half = shot("zip-0.5")
-        ribbon_half = sum(1 for p in pixels(half, rect3) if saturated(p))
+        ribbon_half = count(half, rect3)[0]
         ratio = ribbon_half / max(1, ribbon_full)
         print("zip 0.5: %d coloured pixels (%.2f of zip 1), %d of %d faces, marker %d of %d"
               % (ribbon_half, ratio, half_state["faces_shown"], half_state["faces"], half_state["marker"],
                  half_state["last_marker"]))
         check(0.25 <= ratio <= 0.8, "at zip 0.5 the ribbon has %.2f of its pixels at zip 1 (not about half)" % ratio)
         check(half_state["faces_shown"] < half_state["faces"], "zip 0.5 shows every face")
-        spacing = report["plan"]["marker_spacing_mm"] if "marker_spacing_mm" in report.get("plan", {}) else 50
+        spacing = report["plan"].get("marker_spacing_mm", 50)
         check(half_state["marker"] == int(half_state["s_mm"] // spacing),
               "the slider's marker %s is not the plan's marker at %.0f mm" % (half_state["marker"], half_state["s_mm"]))
 
@@ -298,22 +324,19 @@ def main():
         chosen = browser.evaluate("window.zipit.select(3), window.zipit.state()")
         sel = shot("select-3")
         colour = tuple(chosen["selected_color"] or (0, 0, 0))
-        near = lambda p: max(abs(a - b) for a, b in zip(p, colour)) <= 6
-        plan_sel = sum(1 for p in pixels(sel, rect2) if near(p))
-        plan_before = sum(1 for p in pixels(before, rect2) if near(p))
-        coloured_before = sum(1 for p in pixels(before, rect3) if saturated(p))
-        coloured = [p for p in pixels(sel, rect3) if saturated(p)]
-        hue = hue_of(colour)
-        same_hue = sum(1 for p in coloured if min(abs(hue_of(p) - hue), 360 - abs(hue_of(p) - hue)) < 20)
+        plan_sel = count(sel, rect2, colour)[2]
+        plan_before = count(before, rect2, colour)[2]
+        coloured_before = count(before, rect3)[0]
+        coloured, _, _, same_hue = count(sel, rect3, colour)
         print("select 3: %s; plan pixels of its colour %s: %d (%d before); 3D: %d of %d coloured pixels in its hue "
-              "(%d coloured before)" % (chosen["info"], colour, plan_sel, plan_before, same_hue, len(coloured),
+              "(%d coloured before)" % (chosen["info"], colour, plan_sel, plan_before, same_hue, coloured,
                                         coloured_before))
         check(chosen["selected"] == 3, "select(3) left selected = %s" % chosen["selected"])
         piece3 = next(p for p in report["pieces"] if p["piece"] == 3)
         check(chosen["info"].startswith("P3 \u00b7 sheet %d" % piece3["sheet"]),
               "the info line does not name P3 on sheet %d: %r" % (piece3["sheet"], chosen["info"]))
         check(plan_sel > 100 and plan_before < plan_sel / 10, "the plan does not highlight P3")
-        check(len(coloured) > 50 and same_hue > 0.9 * len(coloured) and len(coloured) < 0.5 * coloured_before,
+        check(coloured > 50 and same_hue > 0.9 * coloured and coloured < 0.5 * coloured_before,
               "the 3D view does not highlight P3 alone")
         check(chosen["gl_error"] == 0, "WebGL error %s" % chosen["gl_error"])
 
