@@ -17,6 +17,7 @@ packages=(
   libcairo2-dev      # plans.pdf (zipit::pdf; optional: without it zipit builds and writes no PDF)
   fonts-dejavu-core  # the font plans.pdf's text is set in (cairo finds it through fontconfig)
   poppler-utils      # tests read plans.pdf back (pdfinfo, pdftoppm)
+  chromium           # the viewer_browser test opens viewer.html in headless Chromium (WebGL by SwiftShader)
 )
 if [[ "${ZIPIT_WITH_FUZZ:-0}" == 1 ]]; then packages+=(clang libclang-rt-dev); fi
 

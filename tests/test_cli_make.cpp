@@ -382,7 +382,7 @@ void check_files() {
   REQUIRE(int(svgs.size()) == sheets);
   REQUIRE(int(dxfs.size()) == sheets);
   std::set<std::string> expected{"ribbon.obj", "flat.obj", "preview.svg", "spiral.svg", "spiral.obj", "report.json",
-                                 "sewing.svg", "tape.svg", ".zipit-manifest"};
+                                 "sewing.svg", "tape.svg", "viewer.html", ".zipit-manifest"};
   if (!r.report["pdf"].is_null()) expected.insert("plans.pdf");
   for (int k = 1; k <= sheets; ++k) {
     CHECK(svgs[std::size_t(k - 1)] == sheet_name(k, "svg"));
@@ -853,7 +853,7 @@ TEST_CASE("cli make: a torus (genus 1) opened by its labels file gives every out
   const int sheets = report["unfold"]["sheets"].get<int>();
   CHECK(sheets >= 1);
   std::set<std::string> expected{"ribbon.obj", "flat.obj", "preview.svg", "spiral.svg", "spiral.obj", "report.json",
-                                 "sewing.svg", "tape.svg", ".zipit-manifest"};
+                                 "sewing.svg", "tape.svg", "viewer.html", ".zipit-manifest"};
   if (!report["pdf"].is_null()) expected.insert("plans.pdf");
   for (int k = 1; k <= sheets; ++k) {
     const std::string n = (k < 10 ? "0" : "") + std::to_string(k);
@@ -874,6 +874,30 @@ TEST_CASE("cli make: --up turns the preview's 3D view and nothing else", "[cli][
   for (const char* name : {"ribbon.obj", "flat.obj", "sheet-01.svg", "sheet-01.dxf"}) {
     INFO(name);
     CHECK(test::read_text(y.out / name) == test::read_text(z.out / name));
+  }
+}
+
+TEST_CASE("cli make: viewer.html is named in the report and the manifest; --no-viewer skips it", "[cli][make][viewer]") {
+  const MakeRun& with = good_run();
+  CHECK(with.report["viewer"]["file"] == "viewer.html");
+  CHECK(with.report["viewer"]["bytes"].get<std::uintmax_t>() == fs::file_size(with.out / "viewer.html"));
+  CHECK(with.report["viewer"]["pieces"] == with.report["unfold"]["pieces"]);
+  const std::string manifest = test::read_text(with.out / ".zipit-manifest");
+  CHECK(manifest.find("\nviewer.html\n") != std::string::npos);
+  const std::string page = test::read_text(with.out / "viewer.html");
+  CHECK(page.rfind("<!DOCTYPE html>", 0) == 0);
+  CHECK(page.find("/*ZIPIT_DATA*/") == std::string::npos); // the data is in
+
+  const MakeRun& without = good_run("--no-viewer");
+  CHECK(!fs::exists(without.out / "viewer.html"));
+  CHECK(without.report["viewer"].is_null());
+  const std::vector<std::string> files = without.report["files"].get<std::vector<std::string>>();
+  CHECK(std::find(files.begin(), files.end(), "viewer.html") == files.end());
+  CHECK(test::read_text(without.out / ".zipit-manifest").find("viewer.html") == std::string::npos);
+  // Everything else is the same run.
+  for (const char* name : {"ribbon.obj", "sheet-01.svg", "preview.svg"}) {
+    INFO(name);
+    CHECK(test::read_text(without.out / name) == test::read_text(with.out / name));
   }
 }
 

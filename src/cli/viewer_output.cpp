@@ -13,6 +13,7 @@ nlohmann::json write_viewer_file(StagedOutputDir& out, const MakeArgs& a, const 
   ViewerInput in = viewer_input(run.ribbon, run.layout, run.plan);
   set_viewer_ghost(in, run.mesh);
   in.handle_cuts = handle_cuts;
+  set_viewer_holes(in, run.mesh, run.decomposition.face_cylinder, handle_cuts);
   in.up = parse_up(a.up);
   in.title = std::filesystem::path(a.mesh).filename().string();
   const std::filesystem::path path = out.file("viewer.html");

@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <map>
+#include <set>
 #include <ostream>
 #include <sstream>
 
@@ -232,6 +234,11 @@ std::string data_json(const ViewerInput& in) {
   return o.str();
 }
 
+Vector3d surface_point(const Mesh& mesh, Vertex v) {
+  const Point_3& p = mesh.point(v);
+  return {p.x(), p.y(), p.z()};
+}
+
 } // namespace
 
 const std::string& viewer_template() {
@@ -331,6 +338,44 @@ void set_viewer_ghost(ViewerInput& input, const Mesh& surface, std::size_t max_f
     if (j == 3) ++row; // zipit meshes are triangles; anything else is skipped
   }
   input.ghost_F.conservativeResize(row, 3);
+}
+
+void set_viewer_holes(ViewerInput& input, const Mesh& surface, const std::vector<int>& face_cylinder,
+                      const std::vector<std::vector<Eigen::Vector3d>>& handle_cuts) {
+  auto kept = [&](Face f) {
+    if (f == Mesh::null_face()) return false;
+    return face_cylinder.empty() || (f.idx() < face_cylinder.size() && face_cylinder[f.idx()] >= 0);
+  };
+  std::set<std::array<double, 3>> on_cut;
+  for (const auto& cut : handle_cuts) {
+    for (const Vector3d& p : cut) on_cut.insert({p.x(), p.y(), p.z()});
+  }
+  auto cut_point = [&](Vertex v) {
+    const Point_3& p = surface.point(v);
+    return on_cut.count({p.x(), p.y(), p.z()}) > 0;
+  };
+  // The border halfedges (kept face on their left), by source vertex, then chained.
+  std::multimap<Vertex, Halfedge> from;
+  for (Halfedge h : surface.halfedges()) {
+    if (!kept(surface.face(h)) || kept(surface.face(surface.opposite(h)))) continue;
+    if (cut_point(surface.source(h)) && cut_point(surface.target(h))) continue;
+    from.emplace(surface.source(h), h);
+  }
+  input.holes.clear();
+  while (!from.empty()) {
+    Halfedge h = from.begin()->second;
+    from.erase(from.begin());
+    std::vector<Vector3d> loop{surface_point(surface, surface.source(h))};
+    for (;;) {
+      const Vertex t = surface.target(h);
+      loop.push_back(surface_point(surface, t));
+      const auto next = from.find(t);
+      if (next == from.end()) break;
+      h = next->second;
+      from.erase(next);
+    }
+    if (loop.size() >= 3) input.holes.push_back(std::move(loop));
+  }
 }
 
 void write_viewer_html(std::ostream& out, const ViewerInput& input) {

@@ -69,6 +69,13 @@ ViewerInput viewer_input(const Ribbon& ribbon, const Layout& layout, const CutPl
 /// the page stays small (a faint ghost needs no detail).
 void set_viewer_ghost(ViewerInput& input, const Mesh& surface, std::size_t max_faces = 6000);
 
+/// The holes of `surface` (mm) as closed loops: the border of its faces with
+/// face_cylinder[f] >= 0 (all faces when empty), i.e. its own boundaries and the faces the
+/// decomposition removed, less the edges that lie on one of `handle_cuts` (those are drawn as
+/// cuts). Replaces the ribbon's open edges viewer_input() put there, one loop per hole.
+void set_viewer_holes(ViewerInput& input, const Mesh& surface, const std::vector<int>& face_cylinder,
+                      const std::vector<std::vector<Eigen::Vector3d>>& handle_cuts = {});
+
 /// Writes the page: the template with `input` as JSON (big arrays as base64 little-endian
 /// Float32 / Uint32). Deterministic bytes. Throws zipit::Error naming the problem when V or F is
 /// not n by 3, an index is out of range, zip_at or face_piece has not F.rows() entries, a piece
