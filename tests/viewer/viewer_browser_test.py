@@ -340,6 +340,28 @@ def main():
               "the 3D view does not highlight P3 alone")
         check(chosen["gl_error"] == 0, "WebGL error %s" % chosen["gl_error"])
 
+        # A real click (mouse events through the page's handlers) on a piece in each view.
+        for view, rect, wanted in (("plan", rect2, 4), ("3d", rect3, None)):
+            # Candidate points on a 9 px grid, nearest the view's centre first (a 3D pick draws a frame).
+            cx, cy = (rect[0] + rect[2]) / 2, (rect[1] + rect[3]) / 2
+            grid = sorted(((x, y) for x in range(int(rect[0]) + 5, int(rect[2]), 9)
+                           for y in range(int(rect[1]) + 5, int(rect[3]), 9)),
+                          key=lambda p: (p[0] - cx) ** 2 + (p[1] - cy) ** 2)
+            spot = browser.evaluate(
+                "(() => { for (const [x, y] of %s) { const n = window.zipit.pieceAt('%s', x, y);"
+                " if (n > 0 && (%s === null || n === %s) && n !== 3) return [x, y, n]; } return null; })()"
+                % (json.dumps(grid), view, json.dumps(wanted), json.dumps(wanted)))
+            if not check(spot is not None, "no piece found to click in the %s view" % view):
+                continue
+            for kind in ("mouseMoved", "mousePressed", "mouseReleased"):
+                browser.call("Input.dispatchMouseEvent", {"type": kind, "x": spot[0], "y": spot[1], "button": "left",
+                                                          "clickCount": 1, "buttons": 1 if kind == "mousePressed" else 0})
+            clicked = browser.evaluate("window.zipit.state()")
+            print("click in the %s view at (%d, %d): selected P%d (%s)" % (view, spot[0], spot[1], clicked["selected"],
+                                                                           clicked["info"]))
+            check(clicked["selected"] == spot[2], "a click on P%d in the %s view selected P%d"
+                  % (spot[2], view, clicked["selected"]))
+
         browser.navigate("about:blank")
         browser.navigate("file://" + page + "#zip=0.5&select=3")
         hashed = browser.evaluate("window.zipit.state()")
