@@ -193,7 +193,7 @@ inline void add_options(CLI::App& app, Options& o) {
   o.param_cmd->add_flag("--force", o.param_force, "write into --out even if it holds files zipit did not write (they are left alone)");
   o.param_cmd->add_flag("--largest-component", o.largest_component, "keep the largest connected part of the mesh");
 
-  o.make_cmd = app.add_subcommand("make", "The whole job: cut plans (sheet-NN.svg/.dxf, plans.pdf), sewing.svg, tape.svg, ribbon.obj, flat.obj, preview.svg, report.json");
+  o.make_cmd = app.add_subcommand("make", "The whole job: cut plans (sheet-NN.svg/.dxf, plans.pdf), sewing.svg, tape.svg, ribbon.obj, flat.obj, preview.svg, viewer.html, report.json");
   o.make_cmd->add_option("MESH", o.make_args.mesh, "mesh file")->required();
   auto* make_labels = o.make_cmd->add_option("--labels", o.make_args.labels, "labels file naming the cylinders");
   add_auto_option(*o.make_cmd, o.make_args.auto_k)->excludes(make_labels);

@@ -254,7 +254,7 @@ def main():
         return 2
     zipit, mesh, labels, work = args
     chromium = os.environ.get("ZIPIT_CHROMIUM") or shutil.which("chromium") or shutil.which("chromium-browser")
-    if not chromium:
+    if not chromium or not os.access(chromium, os.X_OK):
         fail_now("no Chromium found (Debian package `chromium`, installed by scripts/install-deps.sh; "
                  "or set ZIPIT_CHROMIUM): the viewer cannot be tested without a browser")
 
