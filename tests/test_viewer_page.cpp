@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <set>
@@ -218,4 +219,30 @@ TEST_CASE("viewer page: inconsistent input is refused naming the problem, nothin
   in.pieces[0].sheet = 99;
   CHECK_THROWS_WITH(write_viewer_html(out, in), Catch::Contains("piece 1 is on sheet 100"));
   CHECK(out.str().empty());
+}
+
+TEST_CASE("viewer page: the holes are the surface's border loops, removed faces included", "[plan][viewer]") {
+  const Mesh tube = make_tube({1.0, 4.0, 16});
+  ViewerInput in;
+  set_viewer_holes(in, tube, {});
+  REQUIRE(in.holes.size() == 2); // the tube's two ends
+  for (const auto& loop : in.holes) {
+    CHECK(loop.size() == 17); // 16 edges around, closed
+    CHECK((loop.front() - loop.back()).norm() < 1e-12);
+    for (const Eigen::Vector3d& p : loop) CHECK(std::hypot(p.x(), p.y()) == Approx(1.0).margin(1e-9));
+  }
+  // Removing one face opens a third hole, of three edges.
+  std::vector<int> keep(tube.number_of_faces(), 0);
+  keep[keep.size() / 2] = -1;
+  set_viewer_holes(in, tube, keep);
+  REQUIRE(in.holes.size() == 3);
+  std::vector<std::size_t> sizes;
+  for (const auto& loop : in.holes) sizes.push_back(loop.size());
+  std::sort(sizes.begin(), sizes.end());
+  CHECK(sizes == std::vector<std::size_t>{4, 17, 17});
+  // Edges on a handle cut are not holes: cutting along one end leaves only the other.
+  std::vector<Eigen::Vector3d> end;
+  for (const Eigen::Vector3d& p : in.holes[0].size() == 17 ? in.holes[0] : in.holes[1]) end.push_back(p);
+  set_viewer_holes(in, tube, {}, {end});
+  CHECK(in.holes.size() == 1);
 }

@@ -362,6 +362,17 @@ def main():
             check(clicked["selected"] == spot[2], "a click on P%d in the %s view selected P%d"
                   % (spot[2], view, clicked["selected"]))
 
+        # The play button's animation runs the zipper from 0 (12 s for the whole zipper).
+        browser.evaluate("window.zipit.setZip(1), window.zipit.play()")
+        time.sleep(1.0)
+        playing = browser.evaluate("window.zipit.state()")
+        browser.evaluate("window.zipit.play()")  # pause
+        paused = browser.evaluate("window.zipit.state()")
+        print("play: after 1 s zip %.3f, playing %s; paused: playing %s" % (playing["zip"], playing["playing"],
+                                                                            paused["playing"]))
+        check(playing["playing"] and 0 < playing["zip"] < 0.5, "play() does not run the zipper from 0")
+        check(not paused["playing"], "a second play() does not pause")
+
         browser.navigate("about:blank")
         browser.navigate("file://" + page + "#zip=0.5&select=3")
         hashed = browser.evaluate("window.zipit.state()")
