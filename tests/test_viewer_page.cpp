@@ -216,6 +216,9 @@ TEST_CASE("viewer page: inconsistent input is refused naming the problem, nothin
   in.V(0, 0) = std::nan("");
   CHECK_THROWS_WITH(write_viewer_html(out, in), Catch::Contains("V has a non-finite coordinate"));
   in = good;
+  in.V(0, 1) = 1e300; // finite, but no float holds it
+  CHECK_THROWS_WITH(write_viewer_html(out, in), Catch::Contains("too large for the page"));
+  in = good;
   in.pieces[0].sheet = 99;
   CHECK_THROWS_WITH(write_viewer_html(out, in), Catch::Contains("piece 1 is on sheet 100"));
   CHECK(out.str().empty());

@@ -83,6 +83,10 @@ std::string float32s(const std::vector<double>& values) {
   std::vector<unsigned char> bytes;
   bytes.reserve(values.size() * 4);
   for (double v : values) {
+    // A double beyond float's range has no float (the conversion would be undefined).
+    if (!(std::abs(v) <= double(std::numeric_limits<float>::max()))) {
+      throw Error("viewer page: a value (" + std::to_string(v) + ") is not finite or too large for the page");
+    }
     const float f = static_cast<float>(v);
     std::uint32_t bits;
     std::memcpy(&bits, &f, sizeof bits);
