@@ -1,5 +1,6 @@
 #include "viewer_output.hpp"
 
+#include <chrono>
 #include <filesystem>
 
 #include "zipit/plan/viewer_page.hpp"
@@ -10,6 +11,7 @@ nlohmann::json write_viewer_file(StagedOutputDir& out, const MakeArgs& a, const 
                                  const std::vector<std::vector<Eigen::Vector3d>>& handle_cuts,
                                  std::vector<std::string>& written) {
   if (a.no_viewer) return nullptr;
+  const auto start = std::chrono::steady_clock::now();
   ViewerInput in = viewer_input(run.ribbon, run.layout, run.plan);
   set_viewer_ghost(in, run.mesh);
   in.handle_cuts = handle_cuts;
@@ -22,7 +24,8 @@ nlohmann::json write_viewer_file(StagedOutputDir& out, const MakeArgs& a, const 
   return {{"file", "viewer.html"},
           {"bytes", std::filesystem::file_size(path)},
           {"pieces", in.pieces.size()},
-          {"ghost_faces", in.ghost_F.rows()}};
+          {"ghost_faces", in.ghost_F.rows()},
+          {"seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()}};
 }
 
 } // namespace zipit::cli
