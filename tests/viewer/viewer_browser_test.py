@@ -366,6 +366,11 @@ def main():
         browser.evaluate("window.zipit.setZip(1), window.zipit.play()")
         time.sleep(1.0)
         playing = browser.evaluate("window.zipit.state()")
+        for _ in range(20):  # a loaded machine may give the page its first frames late
+            if playing["zip"] > 0:
+                break
+            time.sleep(0.1)
+            playing = browser.evaluate("window.zipit.state()")
         browser.evaluate("window.zipit.play()")  # pause
         paused = browser.evaluate("window.zipit.state()")
         print("play: after 1 s zip %.3f, playing %s; paused: playing %s" % (playing["zip"], playing["playing"],
