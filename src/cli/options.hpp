@@ -128,6 +128,7 @@ struct MakeArgs {
   bool force = false; // write into an --out that holds files zipit did not write
   std::string simplify = "auto"; // auto, off or a face count (parse_simplify)
   std::string remesh = "auto"; // auto, off or an edge length in mm
+  bool no_viewer = false; // --no-viewer: no viewer.html
 };
 
 struct Options {
@@ -194,7 +195,7 @@ inline void add_options(CLI::App& app, Options& o) {
   o.param_cmd->add_flag("--force", o.param_force, "write into --out even if it holds files zipit did not write (they are left alone)");
   o.param_cmd->add_flag("--largest-component", o.largest_component, "keep the largest connected part of the mesh");
 
-  o.make_cmd = app.add_subcommand("make", "The whole job: cut plans (sheet-NN.svg/.dxf, plans.pdf), sewing.svg, tape.svg, ribbon.obj, flat.obj, preview.svg, report.json");
+  o.make_cmd = app.add_subcommand("make", "The whole job: cut plans (sheet-NN.svg/.dxf, plans.pdf), sewing.svg, tape.svg, ribbon.obj, flat.obj, preview.svg, viewer.html, report.json");
   o.make_cmd->add_option("MESH", o.make_args.mesh, "mesh file")->required();
   auto* make_labels = o.make_cmd->add_option("--labels", o.make_args.labels, "labels file naming the cylinders");
   add_auto_option(*o.make_cmd, o.make_args.auto_k)->excludes(make_labels);
@@ -230,6 +231,7 @@ inline void add_options(CLI::App& app, Options& o) {
   o.make_cmd->add_option("--remesh", o.make_args.remesh,
                          "auto (default: only a mesh too coarse or uneven for the ribbon), off, or an edge length in mm");
   o.make_cmd->add_flag("--largest-component", o.largest_component, "keep the largest connected part of the mesh");
+  o.make_cmd->add_flag("--no-viewer", o.make_args.no_viewer, "write no viewer.html (the interactive 3D and plan page)");
 }
 
 } // namespace zipit::cli
