@@ -56,7 +56,8 @@ zipit_module(spiral DEPENDS zipit::atlas SOURCES
   src/spiral/uv_locator.cpp src/spiral/height_warp.cpp src/spiral/spiral_options.cpp
   src/spiral/spiral.cpp)
 zipit_module(ribbon DEPENDS zipit::spiral SOURCES
-  src/ribbon/ribbon.cpp src/ribbon/ribbon_boundary.cpp)
+  src/ribbon/ribbon.cpp src/ribbon/ribbon_boundary.cpp src/ribbon/polygon_fill.cpp
+  src/ribbon/outline_flips.cpp)
 zipit_module(unfold DEPENDS zipit::ribbon SOURCES
   src/unfold/bed_fit.cpp src/unfold/flat_piece.cpp src/unfold/piece_growth.cpp src/unfold/nesting.cpp src/unfold/unfold.cpp)
 # plan's pictures share the decomposition's colours and SVG text helpers.

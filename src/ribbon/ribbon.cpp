@@ -11,12 +11,14 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
-#include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <Eigen/Geometry>
 
 #include "zipit/mesh/detail/stats.hpp"
 #include "zipit/mesh/error.hpp"
 #include "zipit/ribbon/detail/disk_mesh.hpp"
+#include "zipit/ribbon/detail/outline_flips.hpp"
+#include "zipit/ribbon/detail/polygon_fill.hpp"
 #include "zipit/spiral/spiral.hpp"
 
 namespace zipit {
@@ -27,6 +29,13 @@ using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
 using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
 
 Point_3 point(const Eigen::Vector3d& p) { return {p.x(), p.y(), p.z()}; }
+
+// Fill polygons up to this many vertices get the optimal triangulation (cubic time: about a
+// second at this size); larger ones, rare, are ear-cut.
+constexpr int max_optimal_fill = 400;
+// A fill diagonal costs its length plus this many times its largest distance from the surface:
+// triangles that lie on the surface keep the flat outline's turns those of the curve on it.
+constexpr double off_surface_weight = 10;
 Eigen::Vector3d vec(const Point_3& p) { return {p.x(), p.y(), p.z()}; }
 
 // A constrained Delaunay triangulation of a simple polygon given in the plane, using only its
@@ -127,36 +136,36 @@ std::vector<std::array<int, 3>> cdt_across_interface(const RibbonBoundary& b, co
   return cdt_polygon(flat);
 }
 
-// A polygon's triangulation without new vertices: CGAL's 3D hole filling (minimal area; no
-// projection to a plane, which would fold a ring-shaped region into a disk), or, for large
-// polygons or should that fail, greedy ear cutting by the shortest new edge.
-std::vector<std::array<int, 3>> fill_polygon(const std::vector<Eigen::Vector3d>& poly) {
+// A polygon's triangulation without new vertices where no flat chart has it: the cheapest by
+// detail::optimal_polygon_fill() (diagonals charged by how far they leave the surface, no
+// degenerate triangle where one can be avoided), or, for polygons too large for its cubic time,
+// greedy ear cutting by the shortest new edge that makes no degenerate triangle where it can.
+std::vector<std::array<int, 3>> fill_polygon(const std::vector<Eigen::Vector3d>& poly, const Tree* surface) {
   const int k = int(poly.size());
-  std::vector<std::array<int, 3>> out;
   if (k == 3) return {{0, 1, 2}};
-  std::vector<Point_3> pts;
-  for (const auto& p : poly) pts.push_back(point(p));
-  std::vector<CGAL::Triple<int, int, int>> patch;
-  // The exhaustive search (cubic in k, seconds at a few hundred vertices) is deterministic; CGAL 5.5's Delaunay-restricted one
-  // returned different triangulations for one polygon in one process, so it is not used, and
-  // large polygons go straight to the ear cutting below.
-  if (k <= 60) {
-    CGAL::Polygon_mesh_processing::triangulate_hole_polyline(
-        pts, std::back_inserter(patch),
-        CGAL::parameters::use_2d_constrained_delaunay_triangulation(false).use_delaunay_triangulation(false));
+  if (k <= max_optimal_fill) {
+    detail::SegmentDeviation deviation;
+    if (surface) {
+      deviation = [surface](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+        double worst = 0;
+        for (double t : {0.25, 0.5, 0.75}) {
+          worst = std::max(worst, CGAL::to_double(surface->squared_distance(point((1 - t) * a + t * b))));
+        }
+        return off_surface_weight * std::sqrt(worst);
+      };
+    }
+    return detail::optimal_polygon_fill(poly, deviation);
   }
-  if (int(patch.size()) == k - 2) {
-    for (const auto& t : patch) out.push_back({t.first, t.second, t.third});
-    return out;
-  }
+  std::vector<std::array<int, 3>> out;
   std::vector<int> ring(static_cast<std::size_t>(k));
   for (int i = 0; i < k; ++i) ring[std::size_t(i)] = i;
   while (ring.size() > 3) {
     std::size_t best = 0;
     double shortest = 1e300;
     for (std::size_t i = 0; i < ring.size(); ++i) {
-      const int a = ring[(i + ring.size() - 1) % ring.size()], c = ring[(i + 1) % ring.size()];
-      const double len = (poly[std::size_t(a)] - poly[std::size_t(c)]).norm();
+      const int a = ring[(i + ring.size() - 1) % ring.size()], b = ring[i], c = ring[(i + 1) % ring.size()];
+      double len = (poly[std::size_t(a)] - poly[std::size_t(c)]).norm();
+      if (detail::degenerate_triangle(poly[std::size_t(a)], poly[std::size_t(b)], poly[std::size_t(c)])) len += 1e100;
       if (len < shortest) shortest = len, best = i;
     }
     out.push_back({ring[(best + ring.size() - 1) % ring.size()], ring[best], ring[(best + 1) % ring.size()]});
@@ -265,20 +274,46 @@ std::vector<std::array<int, 3>> cdt_in_cylinder(const RibbonBoundary& b, const s
 // A fill region's triangles in local indices: a CDT in a flat chart where the polygon has one
 // (`in_uv` says so), CGAL's 3D hole filling otherwise.
 std::vector<std::array<int, 3>> triangulate_fill(const RibbonBoundary& b, const std::vector<std::size_t>& poly,
-                                                 bool& in_uv) {
+                                                 const Tree* surface, bool& in_uv) {
   std::vector<std::array<int, 3>> tris;
   const int c = b.cycle[poly[0]].cylinder;
   bool one_chart = c >= 0 && std::size_t(c) < b.periods.size();
   for (std::size_t i : poly) one_chart = one_chart && b.cycle[i].cylinder == c;
   if (one_chart) tris = cdt_in_cylinder(b, poly, c);
   if (tris.empty() && !one_chart) tris = cdt_across_interface(b, poly);
+  // A chart's CDT is only as good as the chart: where it makes a triangle that is flat in 3D
+  // (three collinear corners, two copies of one point), the polygon is filled in 3D instead.
+  for (const auto& t : tris) {
+    if (detail::degenerate_triangle(b.cycle[poly[std::size_t(t[0])]].position, b.cycle[poly[std::size_t(t[1])]].position,
+                                    b.cycle[poly[std::size_t(t[2])]].position)) {
+      tris.clear();
+      break;
+    }
+  }
   in_uv = !tris.empty();
   if (tris.empty()) {
     std::vector<Eigen::Vector3d> pts;
     for (std::size_t i : poly) pts.push_back(b.cycle[i].position);
-    tris = fill_polygon(pts);
+    tris = fill_polygon(pts, surface);
   }
   return tris;
+}
+
+// The outline's corners by design, where its turn is not smoothed: vertices where a run of zipper
+// edges of one side (consecutive curve samples) or of open-boundary edges ends - the curve's ends,
+// its Fermat turns, where it meets an open loop.
+std::vector<char> outline_corners(const std::vector<RibbonVertex>& cycle) {
+  const std::size_t n = cycle.size();
+  const auto same_run = [&](const RibbonVertex& x, const RibbonVertex& y) {
+    if (x.side != y.side) return false;
+    return x.side == RibbonSide::open || std::abs(x.curve_point - y.curve_point) == 1;
+  };
+  std::vector<char> corner(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const RibbonVertex &prev = cycle[(i + n - 1) % n], &v = cycle[i], &next = cycle[(i + 1) % n];
+    corner[i] = !(same_run(prev, v) && same_run(v, next));
+  }
+  return corner;
 }
 
 void check_cycle(const std::vector<RibbonVertex>& cycle) {
@@ -393,7 +428,7 @@ Ribbon triangulate_ribbon(const RibbonBoundary& b, const Mesh* surface) {
       return;
     }
     bool in_uv = false;
-    const std::vector<std::array<int, 3>> tris = triangulate_fill(b, poly, in_uv);
+    const std::vector<std::array<int, 3>> tris = triangulate_fill(b, poly, tree.get(), in_uv);
     out.add(poly, tris);
     ++out.fill_regions;
     out.fill_triangles += tris.size();
@@ -407,6 +442,11 @@ Ribbon triangulate_ribbon(const RibbonBoundary& b, const Mesh* surface) {
   }
   std::vector<std::array<std::size_t, 2>> rulings;
   for (const Chord& c : chords) rulings.push_back({c.a, c.b});
+  // Where the regions' triangles put each boundary vertex's turn is a choice; spread it along
+  // the outline, so the cut follows the curve instead of notching at a fill.
+  std::vector<Eigen::Vector3d> positions;
+  for (const RibbonVertex& v : b.cycle) positions.push_back(v.position);
+  detail::flip_for_smooth_outline(positions, out.triangles, rulings, outline_corners(b.cycle));
   Ribbon rb(b.cycle, out.triangles, rulings);
   rb.quads = out.quads;
   rb.fill_regions = out.fill_regions;

@@ -5,9 +5,12 @@
 // loops. zipit triangulates it using only boundary vertices, so it has no interior vertex and is
 // developable: rulings (segments joining adjacent windings at the same parameter x) split it
 // into quads, each quad gets the diagonal closer to the input surface, and whatever has no
-// ruling correspondence (around interfaces, open loops, Fermat turns) is filled with CGAL's
-// hole triangulation of the boundary polygon (a 2D constrained Delaunay triangulation where the
-// polygon projects simply, the 3D minimal-area one otherwise) - never with an added vertex.
+// ruling correspondence (around interfaces, open loops, Fermat turns) is filled by a 2D
+// constrained Delaunay triangulation in a flat uv chart where the polygon has one, otherwise by
+// the polygon triangulation whose diagonals stay closest to the surface (detail/polygon_fill.hpp)
+// - never with an added vertex, never with a degenerate triangle that can be avoided. Last,
+// interior non-ruling edges are flipped where that spreads the flat outline's turn more evenly
+// (detail/outline_flips.hpp), so the cut has no V-notch or zigzag at a fill.
 //
 // The first half of the interface is generic: any curve on any surface, given as the ribbon's
 // boundary cycle (two-sided samples and open-boundary points) plus its rulings, becomes a ribbon
