@@ -24,6 +24,7 @@ add_executable(zipit_tests
   test_preview.cpp
   test_spiral.cpp
   test_ribbon.cpp
+  test_ribbon_fills.cpp
   test_unfold.cpp
   test_zipper_metrics.cpp
   test_sewability.cpp
