@@ -25,7 +25,7 @@ double angle_at(const Eigen::Vector3d& v, const Eigen::Vector3d& a, const Eigen:
 
 std::size_t flip_for_smooth_outline(const std::vector<Eigen::Vector3d>& P, std::vector<std::array<int, 3>>& tris,
                                     const std::vector<std::array<std::size_t, 2>>& rulings,
-                                    const std::vector<char>& exempt) { // exempt: the corners
+                                    const std::vector<char>& corners) {
   const int n = int(P.size());
   if (n < 4) return 0;
   std::set<Edge2> fixed;
@@ -53,7 +53,7 @@ std::size_t flip_for_smooth_outline(const std::vector<Eigen::Vector3d>& P, std::
   const double pi = std::acos(-1.0);
   const std::vector<double> start = sum;
   auto energy = [&](int v, double s) {
-    const double k = (exempt[std::size_t(v)] ? start[std::size_t(v)] - s : pi - s) / len[std::size_t(v)];
+    const double k = (corners[std::size_t(v)] ? start[std::size_t(v)] - s : pi - s) / len[std::size_t(v)];
     return k * k;
   };
   auto third = [&](std::size_t t, int a, int b) {
