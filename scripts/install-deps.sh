@@ -19,6 +19,9 @@ packages=(
   poppler-utils      # tests read plans.pdf back (pdfinfo, pdftoppm)
 )
 if [[ "${ZIPIT_WITH_FUZZ:-0}" == 1 ]]; then packages+=(clang libclang-rt-dev); fi
+# bench_nesting measures libnest2d's nester against zipit's on the same pieces (optional: without
+# these it measures zipit's alone); libnest2d's headers need Clipper and NLopt.
+if [[ "${ZIPIT_WITH_LIBNEST2D:-0}" == 1 ]]; then packages+=(libnest2d-dev libpolyclipping-dev libnlopt-cxx-dev); fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -264,3 +264,114 @@ TEST_CASE("unfold: on a roll, pieces stay within its width and the length used i
   CHECK(int(layout.pieces.size()) == fewest_pieces(ribbon, 43, inf));
   check_placed(ribbon, layout, uo);
 }
+
+namespace {
+
+// A w x h rectangle as a piece draft of two triangles, lower-left at the origin, unturned.
+detail::PieceDraft rectangle_draft(double w, double h) {
+  detail::PieceDraft d;
+  d.positions = {{0, 0}, {w, 0}, {w, h}, {0, h}};
+  d.vertices.assign(4, Vertex());
+  d.faces.assign(2, Face());
+  d.triangles = {{0, 1, 2}, {0, 2, 3}};
+  d.area = w * h;
+  return d;
+}
+
+double segment_distance(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c, const Eigen::Vector2d& d) {
+  auto to_segment = [](const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& r) {
+    const Eigen::Vector2d e = r - q;
+    const double t = e.squaredNorm() > 0 ? std::clamp((p - q).dot(e) / e.squaredNorm(), 0.0, 1.0) : 0.0;
+    return (q + t * e - p).norm();
+  };
+  return std::min({to_segment(a, c, d), to_segment(b, c, d), to_segment(c, a, b), to_segment(d, a, b)});
+}
+
+} // namespace
+
+TEST_CASE("unfold: strips longer than the bed's sides nest at any angle, side by side, the margin apart", "[unfold]") {
+  // 230 x 10 on a 200 x 200 bed (198 inside a 1 mm margin) fits only turned near 45 degrees,
+  // where k side by side take (230 + 10 k + gaps) / sqrt(2): four would fit, so three a sheet
+  // at least. A nester of quarter turns of the given frame places none of them.
+  std::vector<detail::PieceDraft> strips(6, rectangle_draft(230, 10));
+  UnfoldOptions uo;
+  uo.bed_width = uo.bed_height = 200;
+  uo.margin = 1;
+  double roll_length = -1;
+  const int sheets = detail::nest_pieces(strips, uo, roll_length);
+  CHECK(sheets <= 2);
+  CHECK(roll_length == 0);
+  CHECK(strips[0].sheet == 0);
+  for (std::size_t i = 0; i < strips.size(); ++i) {
+    const auto& p = strips[i].positions;
+    // Still the same rectangle (turned and moved only).
+    CHECK((p[1] - p[0]).norm() == Approx(230).margin(1e-9));
+    CHECK((p[2] - p[1]).norm() == Approx(10).margin(1e-9));
+    CHECK((p[1] - p[0]).dot(p[2] - p[1]) == Approx(0).margin(1e-9));
+    const double turn = std::atan2((p[1] - p[0]).y(), (p[1] - p[0]).x());
+    CHECK(std::remainder(turn - strips[i].rotation, 2 * pi) == Approx(0).margin(1e-9));
+    for (const auto& q : p) {
+      CHECK(q.x() >= uo.margin - 1e-9);
+      CHECK(q.y() >= uo.margin - 1e-9);
+      CHECK(q.x() <= uo.bed_width - uo.margin + 1e-9);
+      CHECK(q.y() <= uo.bed_height - uo.margin + 1e-9);
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      if (strips[i].sheet != strips[j].sheet) continue;
+      const auto& q = strips[j].positions;
+      double gap = inf;
+      for (int e = 0; e < 4; ++e)
+        for (int f = 0; f < 4; ++f) gap = std::min(gap, segment_distance(p[std::size_t(e)], p[std::size_t((e + 1) % 4)], q[std::size_t(f)], q[std::size_t((f + 1) % 4)]));
+      INFO("strips " << i << " and " << j);
+      CHECK(gap >= uo.margin - 1e-9); // and the outlines do not cross (a distance > 0)
+      // Nor does one lie inside the other.
+      CHECK_FALSE(triangles_overlap({p[0], p[1], p[2]}, {q[0], q[1], q[2]}));
+      CHECK_FALSE(triangles_overlap({p[0], p[2], p[3]}, {q[0], q[2], q[3]}));
+    }
+  }
+}
+
+TEST_CASE("unfold: utilization is the pieces' area over the sheets' area, pieces measured from their outlines", "[unfold]") {
+  const Ribbon ribbon = coil(160, 4, 20, 3);
+  UnfoldOptions uo;
+  uo.margin = 1;
+  uo.bed_width = 50, uo.bed_height = 40;
+  const Layout layout = unfold(ribbon, uo);
+  double area = 0;
+  for (const FlatPiece& p : layout.pieces) {
+    double twice = 0; // shoelace over the outline, counter-clockwise
+    const std::vector<Halfedge> outline = p.outline();
+    for (Halfedge h : outline) {
+      const Eigen::Vector2d a = p.position(p.mesh().source(h)), b = p.position(p.mesh().target(h));
+      twice += a.x() * b.y() - a.y() * b.x();
+    }
+    CHECK(0.5 * twice == Approx(p.area).epsilon(1e-9));
+    area += 0.5 * twice;
+  }
+  CHECK(layout.utilization == Approx(area / (layout.sheets * 50.0 * 40.0)).epsilon(1e-9));
+  check_placed(ribbon, layout, uo);
+}
+
+TEST_CASE("unfold: --pieces packed cuts more, shorter pieces where that saves sheets; fewest keeps the fewest", "[unfold]") {
+  // 560 x 10 on 130 x 90 (128 x 88 inside the margin): the fewest pieces are 4, each about 140
+  // long, longer than the bed, so each lies across the diagonal and takes a sheet of its own
+  // (two side by side need a 128 x 98 box); five pieces of at most 128 lie flat, in rows, on one.
+  const Ribbon ribbon = straight(561, 10);
+  UnfoldOptions uo;
+  uo.margin = 1;
+  uo.bed_width = 130, uo.bed_height = 90;
+  const Layout fewest = unfold(ribbon, uo);
+  CHECK(fewest.goal == PieceGoal::fewest);
+  CHECK(int(fewest.pieces.size()) == fewest_pieces(ribbon, 128, 88));
+  CHECK(fewest.pieces.size() == 4);
+  CHECK(fewest.sheets >= 2);
+  check_placed(ribbon, fewest, uo);
+  uo.pieces = PieceGoal::packed;
+  const Layout packed = unfold(ribbon, uo);
+  CHECK(packed.goal == PieceGoal::packed);
+  CHECK(packed.sheets == 1);
+  CHECK(packed.pieces.size() > fewest.pieces.size());
+  CHECK(packed.utilization > fewest.utilization);
+  for (const PieceCut& c : packed.cuts) CHECK(c.ruling);
+  check_placed(ribbon, packed, uo);
+}

@@ -127,6 +127,7 @@ struct MakeArgs {
   bool force = false; // write into an --out that holds files zipit did not write
   std::string simplify = "auto"; // auto, off or a face count (parse_simplify)
   std::string remesh = "auto"; // auto, off or an edge length in mm
+  std::string pieces = "fewest"; // fewest (seams) or packed (sheets): --pieces
 };
 
 struct Options {
@@ -212,6 +213,9 @@ inline void add_options(CLI::App& app, Options& o) {
   o.make_cmd->add_option("--roll", o.make_args.roll, "roll-fed cutter: a roll WIDTH mm wide, any length (instead of --bed)")
       ->check(positive_number())
       ->excludes(make_bed);
+  o.make_cmd->add_option("--pieces", o.make_args.pieces,
+                         "fewest (default: the fewest pieces, so seams) or packed (the fewest sheets, with more pieces where that saves one)")
+      ->check(CLI::IsMember({"fewest", "packed"}));
   o.make_cmd->add_option("--margin", o.make_args.margin, "mm kept free at the sheet's edges and between pieces (default 5)");
   o.make_cmd->add_option("--seam-allowance", o.make_args.seam_allowance, "mm added around every outline (default 0)");
   o.make_cmd->add_option("--simplify", o.make_args.simplify,

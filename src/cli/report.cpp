@@ -96,6 +96,7 @@ json unfold_report(const PipelineResult& run) {
   return json{{"max_edge_error_mm", l.max_edge_error},
               {"pieces", l.pieces.size()},
               {"pieces_unbounded_bed", l.pieces_unbounded_bed},
+              {"pieces_goal", l.goal == PieceGoal::packed ? "packed" : "fewest"},
               {"pieces_per_m", run.spiral.length > 0 ? 1000.0 * double(l.pieces.size()) / run.spiral.length : 0.0},
               {"roll_length_mm", l.roll_length},
               {"sheets", l.sheets},

@@ -1,12 +1,21 @@
-// Nesting on a raster of the sheets: the first piece (the zipper's start) first, then the
-// others in the order below, each at the lowest, then leftmost free place on the first sheet
-// where it fits, in its fitting rotation or that turned by a half or a quarter turn when it
-// stays inside the bed. Pieces are long curved strips, so boxes would waste most of the sheet.
+// Nesting on a raster of the sheets, with free rotation.
+//
+// Pieces are long curved strips: their boxes would waste most of a sheet, and a strip that is
+// longer than the bed's side only fits near the diagonal, so a nester limited to quarter turns
+// leaves most sheets empty. Here each piece is rasterized (conservatively: every cell a
+// triangle touches) in every turn that fits the bed (a turn every few degrees, plus small
+// tilts of its own fitting rotation), and placed where its centre of area sits lowest on the
+// first sheet with room, over all those turns: strips settle side by side and into each
+// other's concavities. A cell test against the sheet's free runs keeps the margin between
+// pieces. A few piece orders are tried (zipper order, and the start first then the largest);
+// the one with the fewest sheets wins, zipper order on a tie.
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 
+#include "zipit/unfold/bed_fit.hpp"
 #include "zipit/unfold/detail/nesting.hpp"
 
 namespace zipit::detail {
@@ -15,33 +24,38 @@ namespace {
 
 constexpr double pi = 3.14159265358979323846;
 
-using Cell = std::pair<int, int>;
-
-// The raster: cells of cell_mm on the bed less its margins, nx by ny per sheet.
+// The raster: cells of `cell` mm on the bed less its margins, nx by ny per sheet.
 struct Raster {
-  double cell_mm;
-  int nx, ny;
-  int gap; // the margin between pieces, in cells
+  double cell = 1;
+  int nx = 0, ny = 0;
+  int gap = 0; // the margin between pieces, in cells
 };
 
-// A piece in one quarter turn, lower-left at the origin, as the raster sees it.
+// Cells [lo, hi] of one raster row.
+struct Run {
+  int row, lo, hi;
+};
+
+// A piece in one turn, lower-left at the origin, as the raster sees it.
 struct Shape {
-  int turn = 0; // quarter turns from the piece's fitting rotation
-  std::vector<Eigen::Vector2d> pos;
-  std::vector<Cell> own;  // cells the piece covers
-  std::vector<Cell> keep; // the same grown by the gap: must be free
-  int w = 0, h = 0;
-  int max_x = 0, max_y = 0; // last lower-left cell that keeps the piece inside the bed
+  double turn = 0;                 // radians added to the piece's rotation
+  std::vector<Eigen::Vector2d> pos; // mm, turned and moved to the origin
+  std::vector<Run> own;            // cells the piece covers
+  std::vector<Run> keep;           // the same grown by the gap: must be free
+  int max_x = 0, max_y = 0;        // last lower-left cell that keeps the piece inside the bed
+  double centre_y = 0;             // mean row of the covered cells
+  long cells = 0;                  // covered cells
 };
 
 // Exact coverage per row band: the x range of each triangle within the band.
-std::vector<char> coverage_mask(const PieceDraft& piece, const Shape& sh, double cell_mm) {
-  std::vector<char> mask(std::size_t(sh.w) * std::size_t(sh.h), 0);
+std::vector<char> coverage_mask(const PieceDraft& piece, const std::vector<Eigen::Vector2d>& pos, int w, int h,
+                                double cell) {
+  std::vector<char> mask(std::size_t(w) * std::size_t(h), 0);
   for (const auto& t : piece.triangles) {
-    const Eigen::Vector2d q[3] = {sh.pos[std::size_t(t[0])], sh.pos[std::size_t(t[1])], sh.pos[std::size_t(t[2])]};
+    const Eigen::Vector2d q[3] = {pos[std::size_t(t[0])], pos[std::size_t(t[1])], pos[std::size_t(t[2])]};
     const double ylo = std::min({q[0].y(), q[1].y(), q[2].y()}), yhi = std::max({q[0].y(), q[1].y(), q[2].y()});
-    for (int row = int(ylo / cell_mm); row <= std::min(sh.h - 1, int(yhi / cell_mm)); ++row) {
-      const double y0 = std::max(ylo, row * cell_mm), y1 = std::min(yhi, (row + 1) * cell_mm);
+    for (int row = std::max(0, int(ylo / cell)); row <= std::min(h - 1, int(yhi / cell)); ++row) {
+      const double y0 = std::max(ylo, row * cell), y1 = std::min(yhi, (row + 1) * cell);
       double xlo = 1e300, xhi = -1e300;
       for (int e = 0; e < 3; ++e) {
         const Eigen::Vector2d a = q[e], b = q[(e + 1) % 3];
@@ -54,58 +68,87 @@ std::vector<char> coverage_mask(const PieceDraft& piece, const Shape& sh, double
         }
       }
       if (xlo > xhi) continue;
-      for (int col = std::max(0, int(xlo / cell_mm)); col <= std::min(sh.w - 1, int(xhi / cell_mm)); ++col) {
-        mask[std::size_t(row) * std::size_t(sh.w) + std::size_t(col)] = 1;
+      for (int col = std::max(0, int(xlo / cell)); col <= std::min(w - 1, int(xhi / cell)); ++col) {
+        mask[std::size_t(row) * std::size_t(w) + std::size_t(col)] = 1;
       }
     }
   }
   return mask;
 }
 
-// The covered cells, and the cells that must be free: the grown mask reaches `gap` cells
-// beyond the piece's box on every side, where the gap to a neighbour matters most.
-void covered_and_kept_cells(const std::vector<char>& mask, int gap, Shape& sh) {
-  const int gw = sh.w + 2 * gap, gh = sh.h + 2 * gap;
-  std::vector<char> grown(std::size_t(gw) * std::size_t(gh), 0);
-  for (int y = 0; y < sh.h; ++y) {
-    for (int x = 0; x < sh.w; ++x) {
-      if (!mask[std::size_t(y) * std::size_t(sh.w) + std::size_t(x)]) continue;
-      sh.own.push_back({x, y});
-      for (int gy = y; gy <= y + 2 * gap; ++gy) {
-        for (int gx = x; gx <= x + 2 * gap; ++gx) grown[std::size_t(gy) * std::size_t(gw) + std::size_t(gx)] = 1;
+std::vector<Run> runs_of(const std::vector<char>& mask, int w, int h, int dx, int dy) {
+  std::vector<Run> runs;
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w;) {
+      if (!mask[std::size_t(y) * std::size_t(w) + std::size_t(x)]) {
+        ++x;
+        continue;
       }
+      const int lo = x;
+      while (x < w && mask[std::size_t(y) * std::size_t(w) + std::size_t(x)]) ++x;
+      runs.push_back({y + dy, lo + dx, x - 1 + dx});
     }
   }
-  for (int y = 0; y < gh; ++y)
-    for (int x = 0; x < gw; ++x)
-      if (grown[std::size_t(y) * std::size_t(gw) + std::size_t(x)]) sh.keep.push_back({x - gap, y - gap});
-  // Test the cells far from the first ones early: collisions show up sooner.
-  std::stable_partition(sh.keep.begin(), sh.keep.end(), [](const Cell& c) { return (c.first + c.second) % 7 == 0; });
+  return runs;
 }
 
-// The piece in each quarter turn that fits the bed (W x H).
-std::vector<Shape> shapes_of(const PieceDraft& piece, double W, double H, const Raster& r) {
-  std::vector<Shape> shapes;
-  for (int turn = 0; turn < 4; ++turn) {
-    const double c = std::cos(turn * pi / 2), sn = std::sin(turn * pi / 2);
-    Shape sh;
-    sh.turn = turn;
-    Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
-    for (const auto& p : piece.positions) {
-      sh.pos.emplace_back(c * p.x() - sn * p.y(), sn * p.x() + c * p.y());
-      lo = lo.cwiseMin(sh.pos.back()), hi = hi.cwiseMax(sh.pos.back());
+// The piece turned by `turn` from its current frame, if it fits W x H then.
+bool make_shape(const PieceDraft& piece, double turn, double W, double H, const Raster& r, Shape& sh) {
+  const double c = std::cos(turn), s = std::sin(turn);
+  sh = Shape();
+  sh.turn = turn;
+  Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
+  for (const auto& p : piece.positions) {
+    sh.pos.emplace_back(c * p.x() - s * p.y(), s * p.x() + c * p.y());
+    lo = lo.cwiseMin(sh.pos.back()), hi = hi.cwiseMax(sh.pos.back());
+  }
+  // The fitting rotation fits to round-off (bed_fit_rotation's slack); so does a piece here.
+  constexpr double slack = 1e-6;
+  const Eigen::Vector2d size = hi - lo;
+  if (size.x() > W + slack || size.y() > H + slack) return false;
+  for (auto& p : sh.pos) p -= lo;
+  const int w = int(std::floor(size.x() / r.cell)) + 1, h = int(std::floor(size.y() / r.cell)) + 1;
+  sh.max_x = std::max(0, int(std::floor((W - size.x()) / r.cell)));
+  sh.max_y = std::max(0, int(std::floor((H - size.y()) / r.cell)));
+  const std::vector<char> mask = coverage_mask(piece, sh.pos, w, h, r.cell);
+  sh.own = runs_of(mask, w, h, 0, 0);
+  double rows = 0;
+  for (const Run& run : sh.own) {
+    sh.cells += run.hi - run.lo + 1;
+    rows += double(run.hi - run.lo + 1) * run.row;
+  }
+  sh.centre_y = sh.cells ? rows / double(sh.cells) : 0;
+  // Grown by the gap in both directions (a square: conservative on the diagonal).
+  const int g = r.gap, gw = w + 2 * g, gh = h + 2 * g;
+  std::vector<char> across(std::size_t(gw) * std::size_t(h), 0), grown(std::size_t(gw) * std::size_t(gh), 0);
+  for (const Run& run : sh.own) {
+    for (int x = run.lo; x <= run.hi + 2 * g; ++x) across[std::size_t(run.row) * std::size_t(gw) + std::size_t(x)] = 1;
+  }
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < gw; ++x) {
+      if (!across[std::size_t(y) * std::size_t(gw) + std::size_t(x)]) continue;
+      for (int gy = y; gy <= y + 2 * g; ++gy) grown[std::size_t(gy) * std::size_t(gw) + std::size_t(x)] = 1;
     }
-    // The fitting rotation fits to round-off (bed_fit_rotation's slack); so does a piece here.
-    constexpr double slack = 1e-6;
-    if (hi.x() - lo.x() > W + slack || hi.y() - lo.y() > H + slack) continue;
-    for (auto& p : sh.pos) p -= lo;
-    sh.w = int(std::floor((hi.x() - lo.x()) / r.cell_mm)) + 1;
-    sh.h = int(std::floor((hi.y() - lo.y()) / r.cell_mm)) + 1;
-    sh.max_x = std::max(0, int(std::floor((W - (hi.x() - lo.x())) / r.cell_mm)));
-    sh.max_y = std::max(0, int(std::floor((H - (hi.y() - lo.y())) / r.cell_mm)));
-    if (sh.max_x < 0 || sh.max_y < 0) continue;
-    covered_and_kept_cells(coverage_mask(piece, sh, r.cell_mm), r.gap, sh);
-    shapes.push_back(std::move(sh));
+  }
+  sh.keep = runs_of(grown, gw, gh, -g, -g);
+  // Rows far apart first: a collision shows up after few tests.
+  std::stable_sort(sh.keep.begin(), sh.keep.end(), [](const Run& a, const Run& b) {
+    return std::make_pair((a.row + 64) % 8, a.row) < std::make_pair((b.row + 64) % 8, b.row);
+  });
+  return true;
+}
+
+// The turns tried: every `step` around the circle, and small tilts of the piece's own fitting
+// rotation and its half turn (a strip that just fits the bed fits only near those).
+std::vector<Shape> shapes_of(const PieceDraft& piece, double W, double H, const Raster& r) {
+  std::vector<double> turns;
+  const double step = 5 * pi / 180;
+  for (int k = 0; k < 72; ++k) turns.push_back(k * step);
+  for (double tilt : {-2.5, -1.0, 1.0, 2.5}) turns.push_back(tilt * pi / 180), turns.push_back(pi + tilt * pi / 180);
+  std::vector<Shape> shapes;
+  Shape sh;
+  for (double t : turns) {
+    if (make_shape(piece, t, W, H, r, sh)) shapes.push_back(std::move(sh));
   }
   if (shapes.empty()) {
     throw std::logic_error("unfold: a piece does not fit the bed in its fitting rotation (" + std::to_string(W) + " x " +
@@ -114,35 +157,113 @@ std::vector<Shape> shapes_of(const PieceDraft& piece, double W, double H, const 
   return shapes;
 }
 
-bool free_at(const std::vector<char>& occupied, const Raster& r, const Shape& sh, int x, int y) {
-  for (const auto& [cx, cy] : sh.keep) {
-    const int gx = x + cx, gy = y + cy;
-    if (gx < 0 || gy < 0 || gx >= r.nx || gy >= r.ny) continue; // in the sheet's margin: no piece there
-    if (occupied[std::size_t(gy) * std::size_t(r.nx) + std::size_t(gx)]) return false;
+// One sheet's raster: per cell whether a piece covers it, and how many free cells follow it in
+// its row (itself included), which answers "is this run free" in one look.
+class SheetRaster {
+public:
+  SheetRaster(int nx, int ny) : nx_(nx), ny_(ny), occupied_(std::size_t(nx) * std::size_t(ny), 0), free_right_(occupied_.size()) {
+    for (int y = 0; y < ny_; ++y) refresh(y);
+    free_cells_ = long(nx) * long(ny);
   }
-  return true;
-}
+  long free_cells() const { return free_cells_; }
 
-// The lowest, then leftmost free place on one sheet over all turns: its shape or null.
-const Shape* lowest_place(const std::vector<char>& occupied, const Raster& r, const std::vector<Shape>& shapes,
-                          int& best_x, int& best_y) {
-  best_y = r.ny, best_x = r.nx;
-  const Shape* best = nullptr;
+  bool fits(const Shape& sh, int x, int y) const {
+    for (const Run& run : sh.keep) {
+      const int gy = y + run.row;
+      if (gy < 0 || gy >= ny_) continue; // in the sheet's margin: no piece there
+      const int lo = std::max(0, x + run.lo), hi = std::min(nx_ - 1, x + run.hi);
+      if (lo > hi) continue;
+      if (free_right_[std::size_t(gy) * std::size_t(nx_) + std::size_t(lo)] < hi - lo + 1) return false;
+    }
+    return true;
+  }
+
+  void put(const Shape& sh, int x, int y) {
+    int last = -1;
+    for (const Run& run : sh.own) {
+      const int gy = y + run.row;
+      for (int gx = x + run.lo; gx <= x + run.hi; ++gx) {
+        char& c = occupied_[std::size_t(gy) * std::size_t(nx_) + std::size_t(gx)];
+        free_cells_ -= c == 0;
+        c = 1;
+      }
+      if (gy != last) refresh(gy), last = gy;
+    }
+  }
+
+private:
+  void refresh(int y) {
+    int run = 0;
+    for (int x = nx_ - 1; x >= 0; --x) {
+      const std::size_t i = std::size_t(y) * std::size_t(nx_) + std::size_t(x);
+      run = occupied_[i] ? 0 : run + 1;
+      free_right_[i] = run;
+    }
+  }
+  int nx_, ny_;
+  std::vector<char> occupied_;
+  std::vector<int> free_right_;
+  long free_cells_ = 0;
+};
+
+// Where a piece goes on one sheet: its shape and lower-left cell.
+struct Place {
+  const Shape* shape = nullptr;
+  int x = 0, y = 0;
+  double score = 1e300;
+};
+
+// The place with the lowest centre of area over all turns (then the leftmost).
+Place lowest_place(const SheetRaster& sheet, const std::vector<Shape>& shapes) {
+  Place best;
   for (const Shape& sh : shapes) {
-    for (int y = 0; y <= sh.max_y && y <= best_y; ++y) {
+    if (sh.cells > sheet.free_cells()) continue;
+    for (int y = 0; y <= sh.max_y && y + sh.centre_y < best.score; ++y) {
       bool found = false;
       for (int x = 0; x <= sh.max_x; ++x) {
-        if (y == best_y && x >= best_x) break;
-        if (free_at(occupied, r, sh, x, y)) {
-          best_y = y, best_x = x, best = &sh;
-          found = true;
-          break;
-        }
+        if (!sheet.fits(sh, x, y)) continue;
+        const double score = y + sh.centre_y + 1e-6 * x;
+        if (score < best.score) best = {&sh, x, y, score};
+        found = true;
+        break;
       }
       if (found) break;
     }
   }
   return best;
+}
+
+struct Nesting {
+  std::vector<Place> places; // per piece
+  std::vector<int> sheet_of; // per piece
+  int sheets = 0;
+};
+
+Nesting nest_in_order(const std::vector<std::vector<Shape>>& shapes, const std::vector<int>& order, const Raster& r,
+                      bool roll) {
+  Nesting n;
+  n.places.resize(shapes.size());
+  n.sheet_of.assign(shapes.size(), 0);
+  std::vector<SheetRaster> sheets;
+  for (int i : order) {
+    for (std::size_t s = 0;; ++s) {
+      if (s == sheets.size()) sheets.emplace_back(r.nx, r.ny);
+      const Place p = lowest_place(sheets[s], shapes[std::size_t(i)]);
+      if (!p.shape) {
+        if (roll) throw std::logic_error("unfold: a piece found no place on the roll");
+        if (s + 1 == sheets.size() && sheets[s].free_cells() == long(r.nx) * long(r.ny)) {
+          throw std::logic_error("unfold: a piece found no place on an empty sheet");
+        }
+        continue;
+      }
+      sheets[s].put(*p.shape, p.x, p.y);
+      n.places[std::size_t(i)] = p;
+      n.sheet_of[std::size_t(i)] = int(s);
+      break;
+    }
+  }
+  n.sheets = int(sheets.size());
+  return n;
 }
 
 } // namespace
@@ -151,54 +272,51 @@ int nest_pieces(std::vector<PieceDraft>& pieces, const UnfoldOptions& options, d
   const bool roll = options.roll_width > 0;
   const double m = options.margin;
   const double W = (roll ? options.roll_width : options.bed_width) - 2 * m;
-  double H = roll ? W * 2 / 3 : options.bed_height - 2 * m;
+  double H = roll ? 0 : options.bed_height - 2 * m;
   Raster r;
-  r.cell_mm = std::max(0.5, std::sqrt(W * H / 60000.0));
-  r.gap = int(std::ceil(m / r.cell_mm));
+  r.cell = std::max(0.25, std::sqrt(W * (roll ? W * 2 / 3 : H) / 60000.0));
+  r.gap = int(std::ceil(m / r.cell));
   if (roll) {
     // Long enough for every piece stacked one above the other in its fitting rotation.
-    H = 0;
     for (const PieceDraft& piece : pieces) {
       double h = 0;
       for (const auto& p : piece.positions) h = std::max(h, p.y());
-      H += h + m + r.cell_mm;
+      H += h + m + 3 * r.cell;
     }
   }
-  r.nx = int(std::ceil(W / r.cell_mm)) + 1, r.ny = int(std::ceil(H / r.cell_mm)) + 1;
-  std::vector<std::vector<char>> sheets_occupied;
-  // The start first, so P1 and START are on sheet 1; then by area, largest first.
-  std::vector<int> order(pieces.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = int(i);
-  if (order.size() > 1) {
-    std::stable_sort(order.begin() + 1, order.end(),
+  r.nx = int(std::ceil(W / r.cell)) + 1, r.ny = int(std::ceil(H / r.cell)) + 1;
+  std::vector<std::vector<Shape>> shapes;
+  for (const PieceDraft& piece : pieces) shapes.push_back(shapes_of(piece, W, H, r));
+
+  // Zipper order, and the start first then the largest: P1 (the zipper's start) always first,
+  // so it and START are on sheet 1.
+  std::vector<int> zipper(pieces.size());
+  std::iota(zipper.begin(), zipper.end(), 0);
+  std::vector<int> largest = zipper;
+  if (largest.size() > 1) {
+    std::stable_sort(largest.begin() + 1, largest.end(),
                      [&](int a, int b) { return pieces[std::size_t(a)].area > pieces[std::size_t(b)].area; });
   }
+  Nesting best = nest_in_order(shapes, zipper, r, roll);
+  if (!roll && best.sheets > 1 && largest != zipper) {
+    Nesting n = nest_in_order(shapes, largest, r, roll);
+    if (n.sheets < best.sheets) best = std::move(n);
+  }
+
   double top = 0;
-  for (int i : order) {
-    PieceDraft& piece = pieces[std::size_t(i)];
-    const std::vector<Shape> shapes = shapes_of(piece, W, H, r);
-    for (std::size_t sheet = 0;; ++sheet) {
-      if (sheet == sheets_occupied.size()) sheets_occupied.emplace_back(std::size_t(r.nx) * std::size_t(r.ny), 0);
-      std::vector<char>& occupied = sheets_occupied[sheet];
-      int x = 0, y = 0;
-      const Shape* best = lowest_place(occupied, r, shapes, x, y);
-      if (!best) {
-        if (roll) throw std::logic_error("unfold: a piece found no place on the roll");
-        continue;
-      }
-      for (const auto& [cx, cy] : best->own) occupied[std::size_t(y + cy) * std::size_t(r.nx) + std::size_t(x + cx)] = 1;
-      piece.positions = best->pos;
-      for (auto& q : piece.positions) {
-        q += Eigen::Vector2d(m + x * r.cell_mm, m + y * r.cell_mm);
-        top = std::max(top, q.y());
-      }
-      piece.rotation = std::fmod(piece.rotation + best->turn * pi / 2, 2 * pi);
-      piece.sheet = int(sheet);
-      break;
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    PieceDraft& piece = pieces[i];
+    const Place& p = best.places[i];
+    piece.positions = p.shape->pos;
+    for (auto& q : piece.positions) {
+      q += Eigen::Vector2d(m + p.x * r.cell, m + p.y * r.cell);
+      top = std::max(top, q.y());
     }
+    piece.rotation = std::fmod(piece.rotation + p.shape->turn, 2 * pi);
+    piece.sheet = best.sheet_of[i];
   }
   roll_length = roll ? top + m : 0;
-  return int(sheets_occupied.size());
+  return best.sheets;
 }
 
 } // namespace zipit::detail

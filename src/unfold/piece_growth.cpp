@@ -532,7 +532,9 @@ std::vector<Face> ribbon_spine(const Ribbon& ribbon) {
 
 Growth grow_greedy(const Ribbon& ribbon, const GrowthPlan& plan) { return PieceGrowth(ribbon, plan).run(); }
 
-Growth grow_pieces(const Ribbon& ribbon, const std::vector<Face>& spine, const UnfoldOptions& options) {
+namespace {
+
+GrowthPlan bed_plan(const std::vector<Face>& spine, const UnfoldOptions& options) {
   GrowthPlan plan;
   plan.spine = spine;
   plan.width = options.bed_width - 2 * options.margin;
@@ -541,6 +543,25 @@ Growth grow_pieces(const Ribbon& ribbon, const std::vector<Face>& spine, const U
     plan.width = options.roll_width - 2 * options.margin;
     plan.height = std::numeric_limits<double>::infinity();
   }
+  return plan;
+}
+
+// Slivers: a piece shorter than two ribbon widths along the zipper is lengthened by moving
+// one of its cuts away from it, to a ruling that leaves its neighbour no sliver either; the
+// move is kept only if the pieces stay as few (each run still fits, found by growing again).
+Growth avoid_slivers(const Ribbon& ribbon, const GrowthPlan& plan, Growth best);
+
+} // namespace
+
+Growth grow_in_band(const Ribbon& ribbon, const std::vector<Face>& spine, const UnfoldOptions& options, double band) {
+  GrowthPlan plan = bed_plan(spine, options);
+  if (std::isfinite(plan.height)) plan.height *= band;
+  Growth g = grow_greedy(ribbon, plan);
+  return avoid_slivers(ribbon, plan, std::move(g));
+}
+
+Growth grow_pieces(const Ribbon& ribbon, const std::vector<Face>& spine, const UnfoldOptions& options) {
+  GrowthPlan plan = bed_plan(spine, options);
   Growth best = grow_greedy(ribbon, plan);
   // Among cuttings with that few pieces, the one whose pieces fit the narrowest band of the bed
   // (bed width x a fraction of its height, found by bisection): long narrow pieces nest several
@@ -560,11 +581,14 @@ Growth grow_pieces(const Ribbon& ribbon, const std::vector<Face>& spine, const U
     }
     plan.height *= hi;
   }
+  return avoid_slivers(ribbon, plan, std::move(best));
+}
+
+namespace {
+
+Growth avoid_slivers(const Ribbon& ribbon, const GrowthPlan& plan, Growth best) {
   std::vector<int> cuts;
   if (!sorted_spine_cuts(best, cuts)) return best;
-  // Slivers: a piece shorter than two ribbon widths along the zipper is lengthened by moving
-  // one of its cuts away from it, to a ruling that leaves its neighbour no sliver either; the
-  // move is kept only if the pieces stay as few (each run still fits, found by growing again).
   const SpineEdges se = spine_edges(ribbon, plan.spine);
   const double sliver = sliver_length(ribbon), total = zipper_length(ribbon);
   auto place = [&](int i) { return i < 0 ? 0.0 : i >= int(cuts.size()) ? total : se.arc[std::size_t(cuts[std::size_t(i)])]; };
@@ -628,5 +652,7 @@ Growth grow_pieces(const Ribbon& ribbon, const std::vector<Face>& spine, const U
   }
   return best;
 }
+
+} // namespace
 
 } // namespace zipit::detail

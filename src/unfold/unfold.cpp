@@ -89,21 +89,44 @@ Layout unfold(const Ribbon& ribbon, const UnfoldOptions& options) {
   options.validate();
   if (ribbon.mesh().number_of_faces() == 0) throw Error("the ribbon has no triangles");
   const std::vector<Face> spine = detail::ribbon_spine(ribbon); // shared by the bed's cutting and the unbounded one
-  detail::Growth growth = detail::grow_pieces(ribbon, spine, options);
+  // The cuttings to nest: the fewest pieces, and for the fewest sheets also greedy cuttings in
+  // narrower bands of the bed (more, shorter pieces that lie in rows).
+  std::vector<detail::Growth> cuttings;
+  cuttings.push_back(detail::grow_pieces(ribbon, spine, options));
+  if (options.pieces == PieceGoal::packed && options.roll_width == 0) {
+    for (double band : {0.5, 0.3, 0.2, 0.14, 0.1}) {
+      try {
+        cuttings.push_back(detail::grow_in_band(ribbon, spine, options, band));
+      } catch (const OptionError&) { // a triangle wider than the band
+      }
+    }
+  }
   Layout layout;
-  layout.cuts = std::move(growth.cuts);
-  layout.overlap_cuts = growth.overlap_cuts;
-  layout.bed_cuts = growth.bed_cuts;
+  layout.goal = options.pieces;
   detail::GrowthPlan unbounded;
   unbounded.spine = spine;
   unbounded.width = unbounded.height = std::numeric_limits<double>::infinity();
   layout.pieces_unbounded_bed = int(detail::grow_greedy(ribbon, unbounded).pieces.size());
-  measure(ribbon, growth.pieces, layout);
-  // A flipped flat triangle would be cut mirrored: a bug, never passed on silently.
-  if (layout.flipped > 0) {
-    throw std::logic_error("unfold: " + std::to_string(layout.flipped) + " flat triangles came out flipped");
+  detail::Growth growth;
+  for (detail::Growth& g : cuttings) {
+    Layout measured;
+    measure(ribbon, g.pieces, measured);
+    // A flipped flat triangle would be cut mirrored: a bug, never passed on silently.
+    if (measured.flipped > 0) {
+      throw std::logic_error("unfold: " + std::to_string(measured.flipped) + " flat triangles came out flipped");
+    }
+    double roll_length = 0;
+    const int sheets = detail::nest_pieces(g.pieces, options, roll_length);
+    const bool better = growth.pieces.empty() || sheets < layout.sheets ||
+                        (sheets == layout.sheets && g.pieces.size() < growth.pieces.size());
+    if (!better) continue;
+    growth = std::move(g);
+    layout.sheets = sheets, layout.roll_length = roll_length;
+    layout.max_edge_error = measured.max_edge_error, layout.degenerate = measured.degenerate;
   }
-  layout.sheets = detail::nest_pieces(growth.pieces, options, layout.roll_length);
+  layout.cuts = std::move(growth.cuts);
+  layout.overlap_cuts = growth.overlap_cuts;
+  layout.bed_cuts = growth.bed_cuts;
   const bool roll = options.roll_width > 0;
   layout.sheet_width = roll ? options.roll_width : options.bed_width;
   layout.sheet_height = roll ? layout.roll_length : options.bed_height;

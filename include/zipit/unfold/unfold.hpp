@@ -21,12 +21,20 @@
 
 namespace zipit {
 
+/// What the cutting of the ribbon aims at first when the two conflict: pieces as long as the
+/// bed allows lie across it and nest poorly, shorter ones fill sheets in rows.
+enum class PieceGoal {
+  fewest, ///< the fewest pieces (seams to sew); among those, the ones that nest on the fewest sheets
+  packed, ///< the fewest sheets (material), with more pieces where that saves a sheet
+};
+
 struct UnfoldOptions {
   double bed_width = 600, bed_height = 400; ///< mm
   /// > 0: a roll this wide (mm) with no length limit instead of the bed; the layout is one
   /// sheet as long as the roll it uses.
   double roll_width = 0;
   double margin = 5;  ///< free border of every sheet and gap between pieces, mm
+  PieceGoal pieces = PieceGoal::fewest;
   /// Throws zipit::OptionError naming the field ("unfold.bed_width", "unfold.margin", ...).
   void validate() const;
 };
@@ -91,6 +99,7 @@ struct Layout {
   double roll_length = 0;      ///< on a roll, the length used (mm, margins included); else 0
   /// The pieces on an unbounded bed (only overlaps cut): no bed can give fewer.
   int pieces_unbounded_bed = 0;
+  PieceGoal goal = PieceGoal::fewest; ///< what the cutting aimed at (UnfoldOptions::pieces)
   double utilization = 0;      ///< piece area / sheet area, over all sheets
   double max_edge_error = 0;   ///< largest |flat - 3D| edge length, mm
   int flipped = 0;             ///< flat triangles with negative orientation: 0 (unfold() throws otherwise)

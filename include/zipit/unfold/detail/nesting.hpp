@@ -58,8 +58,14 @@ Growth grow_greedy(const Ribbon& ribbon, const GrowthPlan& plan);
 /// ribbon_spine(ribbon).
 Growth grow_pieces(const Ribbon& ribbon, const std::vector<Face>& spine, const UnfoldOptions& options);
 
-/// Places the pieces on sheets (or one roll), keeping each piece's fitting rotation up to half
-/// and quarter turns; sets their sheet, positions (sheet mm, inside the margin) and rotation.
+/// The greedy pieces (with slivers avoided as in grow_pieces) on the bed less its margins with
+/// its height scaled by `band` (0 < band <= 1): more pieces than the fewest when the band is
+/// narrow, but short and low ones that nest in rows.
+Growth grow_in_band(const Ribbon& ribbon, const std::vector<Face>& spine, const UnfoldOptions& options, double band);
+
+/// Places the pieces on sheets (or one roll), each in any turn that fits the bed (a turn every
+/// 5 degrees and small tilts of its fitting rotation), the zipper's start first on sheet 1;
+/// sets their sheet, positions (sheet mm, inside the margin) and rotation.
 /// Returns the number of sheets; on a roll, `roll_length` gets the length used.
 int nest_pieces(std::vector<PieceDraft>& pieces, const UnfoldOptions& options, double& roll_length);
 
