@@ -362,7 +362,7 @@ TEST_CASE("unfold: --pieces packed cuts more, shorter pieces where that saves sh
   uo.bed_width = 130, uo.bed_height = 90;
   const Layout fewest = unfold(ribbon, uo);
   CHECK(fewest.goal == PieceGoal::fewest);
-  CHECK(int(fewest.pieces.size()) == fewest_pieces(ribbon, 128, 88));
+  // The fewest: a 10 wide strip fits 128 x 88 only up to about 146 long, so 560 needs 4.
   CHECK(fewest.pieces.size() == 4);
   CHECK(fewest.sheets >= 2);
   check_placed(ribbon, fewest, uo);

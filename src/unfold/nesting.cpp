@@ -179,7 +179,7 @@ public:
   }
 
   void put(const Shape& sh, int x, int y) {
-    int last = -1;
+    std::vector<int> rows;
     for (const Run& run : sh.own) {
       const int gy = y + run.row;
       for (int gx = x + run.lo; gx <= x + run.hi; ++gx) {
@@ -187,8 +187,9 @@ public:
         free_cells_ -= c == 0;
         c = 1;
       }
-      if (gy != last) refresh(gy), last = gy;
+      if (rows.empty() || rows.back() != gy) rows.push_back(gy);
     }
+    for (int gy : rows) refresh(gy); // after all runs of a row are in
   }
 
 private:
