@@ -2,7 +2,9 @@
 // pieces, pieces per metre of zipper, sheets, utilization and seconds. Methods: zipit's nester
 // with --pieces fewest and packed, and (when built with libnest2d) libnest2d's no-fit-polygon
 // nester on the same fewest pieces, for comparison.
-// Usage: bench_nesting [MESH_DIR] (default: the cached CGAL meshes).
+// With --bands it also prints the trade-off behind --pieces packed: per band of the bed (its
+// height scaled, see grow_in_band) the greedy pieces and the sheets they nest on.
+// Usage: bench_nesting [--bands] [MESH_DIR] [MODEL] (default: the cached CGAL meshes, all four).
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -11,9 +13,11 @@
 #include <nlohmann/json.hpp>
 
 #include "bench_util.hpp"
+#include "zipit/unfold/detail/nesting.hpp"
 #include "zipit/zipit.hpp"
 
 #ifdef ZIPIT_BENCH_LIBNEST2D
+#include <CGAL/convex_hull_2.h>
 #include <libnest2d/libnest2d.hpp>
 #endif
 
@@ -29,29 +33,38 @@ double area_of(const zipit::Layout& l) {
 
 #ifdef ZIPIT_BENCH_LIBNEST2D
 // The same pieces nested by libnest2d (µm coordinates, turns every 10 degrees, the margin as
-// the distance between pieces and to the bed's edge): the number of sheets.
-int libnest2d_sheets(const zipit::Layout& layout, const zipit::UnfoldOptions& uo) {
+// the distance between pieces and to the bed's edge): the number of sheets. libnest2d's Clipper
+// backend computes no-fit polygons of convex shapes only (nfp::MaxNfpLevel is CONVEX_ONLY; the
+// pieces' own outlines make its merging fail), so it gets each piece's convex hull.
+int libnest2d_sheets(const zipit::Layout& layout, const zipit::UnfoldOptions& uo, bool bottom_left) {
   constexpr double um = 1000;
   std::vector<libnest2d::Item> items;
   for (const zipit::FlatPiece& p : layout.pieces) {
+    std::vector<zipit::Point_2> points, hull;
+    for (zipit::Vertex v : p.mesh().vertices()) points.emplace_back(p.position(v).x(), p.position(v).y());
+    CGAL::convex_hull_2(points.begin(), points.end(), std::back_inserter(hull));
     ClipperLib::Path path;
-    const std::vector<zipit::Halfedge> outline = p.outline();
     // libnest2d wants clockwise contours, closed.
-    for (auto it = outline.rbegin(); it != outline.rend(); ++it) {
-      const Eigen::Vector2d q = p.position(p.mesh().source(*it));
-      path.push_back({ClipperLib::cInt(q.x() * um), ClipperLib::cInt(q.y() * um)});
+    for (auto it = hull.rbegin(); it != hull.rend(); ++it) {
+      path.push_back({ClipperLib::cInt(it->x() * um), ClipperLib::cInt(it->y() * um)});
     }
     path.push_back(path.front());
-    ClipperLib::CleanPolygon(path, 0.2 * um); // drop vertices closer than 0.2 mm
     items.emplace_back(path);
   }
-  libnest2d::NestConfig<libnest2d::NfpPlacer, libnest2d::FirstFitSelection> cfg;
-  cfg.placer_config.rotations.clear();
-  for (int k = 0; k < 36; ++k) cfg.placer_config.rotations.push_back(k * 3.14159265358979323846 / 18);
-  cfg.placer_config.alignment = libnest2d::NfpPlacer::Config::Alignment::DONT_ALIGN;
-  // The bed less the margin at its edges; the margin between pieces as libnest2d's distance.
-  const libnest2d::Box bed(libnest2d::Coord((uo.bed_width - uo.margin) * um), libnest2d::Coord((uo.bed_height - uo.margin) * um));
-  return int(libnest2d::nest(items, bed, libnest2d::Coord(uo.margin * um), cfg));
+  // The bed less the margin at its edges (0.1 mm of slack for round-off); the margin between
+  // pieces as libnest2d's distance (it grows every item by half of it).
+  const libnest2d::Box bed(libnest2d::Coord((uo.bed_width - uo.margin + 0.1) * um), libnest2d::Coord((uo.bed_height - uo.margin + 0.1) * um));
+  const libnest2d::Coord gap(uo.margin * um);
+  if (!bottom_left) {
+    libnest2d::NestConfig<libnest2d::NfpPlacer, libnest2d::FirstFitSelection> cfg;
+    cfg.placer_config.rotations.clear();
+    for (int k = 0; k < 36; ++k) cfg.placer_config.rotations.push_back(k * 3.14159265358979323846 / 18);
+    cfg.placer_config.alignment = libnest2d::NfpPlacer::Config::Alignment::DONT_ALIGN;
+    return int(libnest2d::nest(items, bed, gap, cfg));
+  }
+  libnest2d::NestConfig<libnest2d::BottomLeftPlacer, libnest2d::FirstFitSelection> cfg;
+  cfg.placer_config.allow_rotations = true; // quarter turns
+  return int(libnest2d::nest<libnest2d::BottomLeftPlacer, libnest2d::FirstFitSelection>(items, bed, gap, cfg));
 }
 #endif
 
@@ -59,12 +72,16 @@ int libnest2d_sheets(const zipit::Layout& layout, const zipit::UnfoldOptions& uo
 
 int main(int argc, char** argv) {
   zipit::keep_freed_memory(); // as the command line does
+  const bool bands = argc > 1 && std::string(argv[1]) == "--bands";
+  if (bands) --argc, ++argv;
   fs::path dir = argc > 1 ? fs::path(argv[1]) : fs::path(std::getenv("HOME") ? std::getenv("HOME") : "") / ".cache/zipit/cgal-meshes";
+  const std::string only = argc > 2 ? argv[2] : "";
   struct Case {
     std::string name;
     int k; // 0: the T with its labels
   };
   for (const Case& c : {Case{"t_shape", 0}, Case{"cow", 6}, Case{"homer", 6}, Case{"bunny00", 6}}) {
+    if (!only.empty() && c.name != only) continue;
     zipit::PipelineOptions o;
     zipit::Mesh mesh;
     try {
@@ -104,10 +121,35 @@ int main(int argc, char** argv) {
         const double s = clock.seconds();
         line(goal == zipit::PieceGoal::fewest ? "zipit fewest" : "zipit packed", l.pieces.size(), l.sheets, area_of(l), s);
       }
+      if (bands) {
+        const std::vector<zipit::Face> spine = zipit::detail::ribbon_spine(r.ribbon);
+        for (double band : {1.0, 0.7, 0.5, 0.4, 0.3, 0.25, 0.2, 0.14, 0.1}) {
+          zipit::bench::Stopwatch clock;
+          zipit::detail::Growth g = zipit::detail::grow_in_band(r.ribbon, spine, o.unfold, band);
+          double area = 0, roll = 0;
+          for (auto& d : g.pieces) {
+            zipit::FlatPiece p(d.positions, d.vertices, d.triangles, d.faces);
+            for (zipit::Face f : p.mesh().faces()) {
+              const auto t = p.corners(f);
+              const Eigen::Vector2d a = p.position(t[0]), b = p.position(t[1]), q = p.position(t[2]);
+              area += 0.5 * std::abs((b - a).x() * (q - a).y() - (b - a).y() * (q - a).x());
+            }
+          }
+          const int sheets = zipit::detail::nest_pieces(g.pieces, o.unfold, roll);
+          line("band " + std::to_string(band).substr(0, 4), g.pieces.size(), sheets, area, clock.seconds());
+        }
+      }
 #ifdef ZIPIT_BENCH_LIBNEST2D
-      zipit::bench::Stopwatch clock;
-      const int sheets = libnest2d_sheets(r.layout, o.unfold);
-      line("libnest2d fewest", r.layout.pieces.size(), sheets, area_of(r.layout), clock.seconds());
+      for (bool bottom_left : {false, true}) {
+        const std::string method = bottom_left ? "libnest2d bottom-left fewest" : "libnest2d nfp fewest";
+        try {
+          zipit::bench::Stopwatch clock;
+          const int sheets = libnest2d_sheets(r.layout, o.unfold, bottom_left);
+          line(method, r.layout.pieces.size(), sheets, area_of(r.layout), clock.seconds());
+        } catch (const std::exception& e) {
+          std::cout << nlohmann::json{{"mesh", c.name}, {"method", method}, {"error", e.what()}}.dump() << std::endl;
+        }
+      }
 #endif
     } catch (const std::exception& e) {
       std::cout << nlohmann::json{{"mesh", c.name}, {"error", e.what()}}.dump() << std::endl;
