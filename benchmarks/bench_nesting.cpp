@@ -36,7 +36,21 @@ double area_of(const zipit::Layout& l) {
 // the distance between pieces and to the bed's edge): the number of sheets. libnest2d's Clipper
 // backend computes no-fit polygons of convex shapes only (nfp::MaxNfpLevel is CONVEX_ONLY; the
 // pieces' own outlines make its merging fail), so it gets each piece's convex hull.
-int libnest2d_sheets(const zipit::Layout& layout, const zipit::UnfoldOptions& uo, bool bottom_left) {
+// `unplaced` counts the pieces libnest2d left out (it drops a piece no bin takes, silently) and
+// the pieces on bins whose hulls cover more than the bin: such a result overlaps, so is invalid.
+void check(const std::vector<libnest2d::Item>& items, int sheets, const libnest2d::Box& bed, int& unplaced) {
+  std::vector<double> covered(std::size_t(std::max(sheets, 0)), 0);
+  for (const libnest2d::Item& item : items) {
+    if (item.binId() < 0 || item.binId() >= sheets) ++unplaced;
+    else covered[std::size_t(item.binId())] += std::abs(item.area());
+  }
+  for (const libnest2d::Item& item : items) {
+    if (item.binId() >= 0 && item.binId() < sheets && covered[std::size_t(item.binId())] > double(bed.width()) * double(bed.height())) ++unplaced;
+  }
+}
+
+int libnest2d_sheets(const zipit::Layout& layout, const zipit::UnfoldOptions& uo, bool bottom_left, int& unplaced) {
+  unplaced = 0;
   constexpr double um = 1000;
   std::vector<libnest2d::Item> items;
   for (const zipit::FlatPiece& p : layout.pieces) {
@@ -60,11 +74,15 @@ int libnest2d_sheets(const zipit::Layout& layout, const zipit::UnfoldOptions& uo
     cfg.placer_config.rotations.clear();
     for (int k = 0; k < 36; ++k) cfg.placer_config.rotations.push_back(k * 3.14159265358979323846 / 18);
     cfg.placer_config.alignment = libnest2d::NfpPlacer::Config::Alignment::DONT_ALIGN;
-    return int(libnest2d::nest(items, bed, gap, cfg));
+    const int sheets = int(libnest2d::nest(items, bed, gap, cfg));
+    check(items, sheets, bed, unplaced);
+    return sheets;
   }
   libnest2d::NestConfig<libnest2d::BottomLeftPlacer, libnest2d::FirstFitSelection> cfg;
   cfg.placer_config.allow_rotations = true; // quarter turns
-  return int(libnest2d::nest<libnest2d::BottomLeftPlacer, libnest2d::FirstFitSelection>(items, bed, gap, cfg));
+  const int sheets = int(libnest2d::nest<libnest2d::BottomLeftPlacer, libnest2d::FirstFitSelection>(items, bed, gap, cfg));
+  check(items, sheets, bed, unplaced);
+  return sheets;
 }
 #endif
 
@@ -125,7 +143,12 @@ int main(int argc, char** argv) {
         const std::vector<zipit::Face> spine = zipit::detail::ribbon_spine(r.ribbon);
         for (double band : {1.0, 0.7, 0.5, 0.4, 0.3, 0.25, 0.2, 0.14, 0.1}) {
           zipit::bench::Stopwatch clock;
-          zipit::detail::Growth g = zipit::detail::grow_in_band(r.ribbon, spine, o.unfold, band);
+          zipit::detail::Growth g;
+          try {
+            g = zipit::detail::grow_in_band(r.ribbon, spine, o.unfold, band);
+          } catch (const zipit::OptionError&) { // a triangle wider than the band
+            continue;
+          }
           double area = 0, roll = 0;
           for (auto& d : g.pieces) {
             zipit::FlatPiece p(d.positions, d.vertices, d.triangles, d.faces);
@@ -144,8 +167,10 @@ int main(int argc, char** argv) {
         const std::string method = bottom_left ? "libnest2d bottom-left fewest" : "libnest2d nfp fewest";
         try {
           zipit::bench::Stopwatch clock;
-          const int sheets = libnest2d_sheets(r.layout, o.unfold, bottom_left);
-          line(method, r.layout.pieces.size(), sheets, area_of(r.layout), clock.seconds());
+          int unplaced = 0;
+          const int sheets = libnest2d_sheets(r.layout, o.unfold, bottom_left, unplaced);
+          line(method + (unplaced ? " (" + std::to_string(unplaced) + " pieces left out or overlapping)" : ""), r.layout.pieces.size(), sheets,
+               area_of(r.layout), clock.seconds());
         } catch (const std::exception& e) {
           std::cout << nlohmann::json{{"mesh", c.name}, {"method", method}, {"error", e.what()}}.dump() << std::endl;
         }

@@ -966,6 +966,19 @@ TEST_CASE("cli make: --out inside a read-only folder fails and leaves nothing", 
 
 #endif // ZIPIT_CLI_PATH
 
+TEST_CASE("cli make: --pieces packed trades pieces for sheets; fewest is the default; others are refused", "[cli][make]") {
+  const json& fewest = good_run().report["unfold"];
+  const json& packed = good_run("--pieces packed").report["unfold"];
+  CHECK(fewest["pieces_goal"] == "fewest");
+  CHECK(packed["pieces_goal"] == "packed");
+  CHECK(packed["sheets"].get<int>() <= fewest["sheets"].get<int>());
+  CHECK(packed["pieces"].get<int>() >= fewest["pieces"].get<int>());
+  CHECK(packed["utilization"].get<double>() >= fewest["utilization"].get<double>() - 1e-12);
+  const MakeRun& bad = make_run("--pieces fewer");
+  CHECK(bad.run.exit_code == 2);
+  check_one_line_error(bad.run, "--pieces");
+}
+
 TEST_CASE("cli make: --roll lays every piece on one roll and reports the length used; pieces list", "[cli][make]") {
   const MakeRun& r = good_run("--roll 600");
   const json& u = r.report["unfold"];
