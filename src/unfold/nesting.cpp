@@ -15,7 +15,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "zipit/unfold/bed_fit.hpp"
 #include "zipit/unfold/detail/nesting.hpp"
 
 namespace zipit::detail {
