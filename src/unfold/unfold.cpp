@@ -89,10 +89,13 @@ Layout unfold(const Ribbon& ribbon, const UnfoldOptions& options) {
   options.validate();
   if (ribbon.mesh().number_of_faces() == 0) throw Error("the ribbon has no triangles");
   const std::vector<Face> spine = detail::ribbon_spine(ribbon); // shared by the bed's cutting and the unbounded one
-  // The cuttings to nest: the fewest pieces, and for the fewest sheets also greedy cuttings in
-  // narrower bands of the bed (more, shorter pieces that lie in rows).
+  // The cuttings to nest: the fewest pieces, in the narrowest band of the bed that keeps them
+  // so few and on the whole bed (either can nest on fewer sheets: narrow pieces lie in rows,
+  // but the whole bed's pieces may curl into each other); for the fewest sheets also greedy
+  // cuttings in narrower bands (more, shorter pieces).
   std::vector<detail::Growth> cuttings;
   cuttings.push_back(detail::grow_pieces(ribbon, spine, options));
+  if (options.roll_width == 0) cuttings.push_back(detail::grow_in_band(ribbon, spine, options, 1.0));
   if (options.pieces == PieceGoal::packed && options.roll_width == 0) {
     for (double band : {0.5, 0.3, 0.2, 0.14, 0.1}) {
       try {
@@ -107,6 +110,7 @@ Layout unfold(const Ribbon& ribbon, const UnfoldOptions& options) {
   unbounded.spine = spine;
   unbounded.width = unbounded.height = std::numeric_limits<double>::infinity();
   layout.pieces_unbounded_bed = int(detail::grow_greedy(ribbon, unbounded).pieces.size());
+  const std::size_t fewest = cuttings.front().pieces.size();
   detail::Growth growth;
   for (detail::Growth& g : cuttings) {
     Layout measured;
@@ -115,6 +119,7 @@ Layout unfold(const Ribbon& ribbon, const UnfoldOptions& options) {
     if (measured.flipped > 0) {
       throw std::logic_error("unfold: " + std::to_string(measured.flipped) + " flat triangles came out flipped");
     }
+    if (options.pieces == PieceGoal::fewest && g.pieces.size() > fewest) continue;
     double roll_length = 0;
     const int sheets = detail::nest_pieces(g.pieces, options, roll_length);
     const bool better = growth.pieces.empty() || sheets < layout.sheets ||
