@@ -431,7 +431,7 @@ int run_make(const zipit::cli::MakeArgs& a, const zipit::RepairOptions& repair) 
   if (whole_run) {
     write_plan_files(out, a, run, up, written);
     report.update(zipit::cli::write_maker_files(out, a, run, written));
-    report["viewer"] = zipit::cli::write_viewer_file(out, a, run, cut_polylines(run.mesh, run.cuts), written);
+    report["viewer"] = zipit::cli::write_viewer_file(out, a, run, up.up, cut_polylines(run.mesh, run.cuts), written);
   }
   json seconds{{"read", seconds_read}};
   for (const auto& [stage, secs] : run.seconds) seconds[stage] = secs;

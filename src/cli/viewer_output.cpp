@@ -8,6 +8,7 @@
 namespace zipit::cli {
 
 nlohmann::json write_viewer_file(StagedOutputDir& out, const MakeArgs& a, const PipelineResult& run,
+                                 const Eigen::Vector3d& up,
                                  const std::vector<std::vector<Eigen::Vector3d>>& handle_cuts,
                                  std::vector<std::string>& written) {
   if (a.no_viewer) return nullptr;
@@ -16,7 +17,7 @@ nlohmann::json write_viewer_file(StagedOutputDir& out, const MakeArgs& a, const 
   set_viewer_ghost(in, run.mesh);
   in.handle_cuts = handle_cuts;
   set_viewer_holes(in, run.mesh, run.decomposition.face_cylinder, handle_cuts);
-  in.up = parse_up(a.up);
+  in.up = up;
   in.title = std::filesystem::path(a.mesh).filename().string();
   const std::filesystem::path path = out.file("viewer.html");
   write_viewer_html(path, in);

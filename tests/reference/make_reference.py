@@ -64,6 +64,10 @@ def main():
             for line in HASHES.read_text().splitlines():
                 h, key = line.split()
                 old[key] = h
+        # A case that ran replaces all of its entries (a file it no longer writes must go);
+        # a case that could not run (cow without the test meshes) keeps its old ones.
+        ran = {key.split("/")[0] for key in got}
+        old = {k: h for k, h in old.items() if k.split("/")[0] not in ran}
         old.update(got)
         HASHES.write_text("".join(f"{old[k]}  {k}\n" for k in sorted(old)))
         print(f"make_reference: wrote {len(got)} hashes to {HASHES}")
