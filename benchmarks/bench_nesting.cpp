@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench_models.hpp"
 #include "bench_util.hpp"
 #include "zipit/unfold/detail/nesting.hpp"
 #include "zipit/zipit.hpp"
@@ -94,28 +95,13 @@ int main(int argc, char** argv) {
   if (bands) --argc, ++argv;
   fs::path dir = argc > 1 ? fs::path(argv[1]) : fs::path(std::getenv("HOME") ? std::getenv("HOME") : "") / ".cache/zipit/cgal-meshes";
   const std::string only = argc > 2 ? argv[2] : "";
-  struct Case {
-    std::string name;
-    int k; // 0: the T with its labels
-  };
-  for (const Case& c : {Case{"t_shape", 0}, Case{"cow", 6}, Case{"homer", 6}, Case{"bunny00", 6}}) {
+  for (const zipit::bench::BenchModel& c :
+       {zipit::bench::BenchModel{"t_shape", 0}, {"cow", 6}, {"homer", 6}, {"bunny00", 6}}) {
     if (!only.empty() && c.name != only) continue;
     zipit::PipelineOptions o;
     zipit::Mesh mesh;
     try {
-      if (c.k == 0) {
-        zipit::TShape tee = zipit::make_t_shape();
-        mesh = tee.mesh;
-        o.labels = tee.labels;
-      } else {
-        const fs::path file = dir / (c.name + ".off");
-        if (!fs::exists(file)) {
-          std::cerr << "bench_nesting: " << file << " missing, skipped (scripts/fetch-test-data.sh)\n";
-          continue;
-        }
-        mesh = zipit::read_mesh(file).mesh;
-        o.auto_k = c.k;
-      }
+      if (!zipit::bench::load_bench_model(c, dir, "bench_nesting", mesh, o)) continue;
       const zipit::PipelineResult r = zipit::run_pipeline(mesh, o);
       const double bed_area = o.unfold.bed_width * o.unfold.bed_height;
       auto line = [&](const std::string& method, std::size_t pieces, int sheets, double area, double seconds) {

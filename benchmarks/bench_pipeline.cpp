@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench_models.hpp"
 #include "bench_util.hpp"
 #include "zipit/zipit.hpp"
 
@@ -16,28 +17,13 @@ namespace fs = std::filesystem;
 int main(int argc, char** argv) {
   zipit::keep_freed_memory(); // as the command line does
   fs::path dir = argc > 1 ? fs::path(argv[1]) : fs::path(std::getenv("HOME") ? std::getenv("HOME") : "") / ".cache/zipit/cgal-meshes";
-  struct Case {
-    std::string name;
-    int k; // 0: the T with its labels
-  };
-  for (const Case& c : {Case{"t_shape", 0}, Case{"bunny00", 6}, Case{"homer", 6}, Case{"cow", 6}}) {
+  for (const zipit::bench::BenchModel& c :
+       {zipit::bench::BenchModel{"t_shape", 0}, {"bunny00", 6}, {"homer", 6}, {"cow", 6}}) {
     zipit::PipelineOptions o;
     zipit::Mesh mesh;
     zipit::bench::Stopwatch read;
     try {
-      if (c.k == 0) {
-        zipit::TShape tee = zipit::make_t_shape();
-        mesh = tee.mesh;
-        o.labels = tee.labels;
-      } else {
-        const fs::path file = dir / (c.name + ".off");
-        if (!fs::exists(file)) {
-          std::cerr << "bench_pipeline: " << file << " missing, skipped (scripts/fetch-test-data.sh)\n";
-          continue;
-        }
-        mesh = zipit::read_mesh(file).mesh;
-        o.auto_k = c.k;
-      }
+      if (!zipit::bench::load_bench_model(c, dir, "bench_pipeline", mesh, o)) continue;
       const double seconds_read = read.seconds();
       const zipit::PipelineResult r = zipit::run_pipeline(mesh, o);
       nlohmann::json line{{"mesh", c.name},
