@@ -12,5 +12,6 @@ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$build" --target zipit_cli -j "$(nproc)"
 
 "$build/bin/zipit" make "$root/data/t_shape.off" --labels "$root/data/t_shape.labels" --out "$out"
-echo "zipit: the laser-cut plans are $out/sheet-NN.svg (and .dxf); open $out/preview.svg to see"
-echo "       the zipped ribbon next to the plan; $out/report.json has every figure"
+echo "zipit: the laser-cut plans are $out/sheet-NN.svg (and .dxf, plans.pdf to print); open"
+echo "       $out/viewer.html in a browser to turn the zipped ribbon, find a piece and watch it zip up;"
+echo "       sewing.svg is the order of assembly and $out/report.json has every figure"
