@@ -5,6 +5,7 @@
 // With --bands it also prints the trade-off behind --pieces packed: per band of the bed (its
 // height scaled, see grow_in_band) the greedy pieces and the sheets they nest on.
 // Usage: bench_nesting [--bands] [MESH_DIR] [MODEL] (default: the cached CGAL meshes, all four).
+#include <array>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -25,6 +26,18 @@
 namespace fs = std::filesystem;
 
 namespace {
+
+// A cut piece's area straight from its flat triangles (unfold() fills PieceDraft::area only for
+// the cutting it keeps; turning a piece to nest it does not change its area).
+double draft_area(const zipit::detail::PieceDraft& d) {
+  double area = 0;
+  for (const std::array<int, 3>& t : d.triangles) {
+    const Eigen::Vector2d a = d.positions[std::size_t(t[0])], b = d.positions[std::size_t(t[1])],
+                          c = d.positions[std::size_t(t[2])];
+    area += 0.5 * std::abs((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
+  }
+  return area;
+}
 
 double area_of(const zipit::Layout& l) {
   double a = 0;
@@ -135,17 +148,12 @@ int main(int argc, char** argv) {
           } catch (const zipit::OptionError&) { // a triangle wider than the band
             continue;
           }
-          double area = 0, roll = 0;
-          for (auto& d : g.pieces) {
-            zipit::FlatPiece p(d.positions, d.vertices, d.triangles, d.faces);
-            for (zipit::Face f : p.mesh().faces()) {
-              const auto t = p.corners(f);
-              const Eigen::Vector2d a = p.position(t[0]), b = p.position(t[1]), q = p.position(t[2]);
-              area += 0.5 * std::abs((b - a).x() * (q - a).y() - (b - a).y() * (q - a).x());
-            }
-          }
+          double roll = 0;
           const int sheets = zipit::detail::nest_pieces(g.pieces, o.unfold, roll);
-          line("band " + std::to_string(band).substr(0, 4), g.pieces.size(), sheets, area, clock.seconds());
+          const double seconds = clock.seconds(); // cutting and nesting, not the measuring below
+          double area = 0;
+          for (const zipit::detail::PieceDraft& d : g.pieces) area += draft_area(d);
+          line("band " + std::to_string(band).substr(0, 4), g.pieces.size(), sheets, area, seconds);
         }
       }
 #ifdef ZIPIT_BENCH_LIBNEST2D
