@@ -12,6 +12,7 @@
 #include "zipit/decompose/surface_decomposition.hpp"
 #include "zipit/mesh/error.hpp"
 #include "zipit/mesh/mesh_io.hpp"
+#include "zipit/mesh/repair.hpp"
 #include "zipit/mesh/shapes.hpp"
 #include "zipit/mesh/topology.hpp"
 
@@ -60,9 +61,15 @@ TEST_CASE("edge_cuts: cutting a torus gives genus 0 and two boundary loops of eq
 }
 
 TEST_CASE("edge_cuts: every handle cut lowers the genus (non-contractible, non-separating)", "[edge_cuts][cgal][slow]") {
-  for (const char* name : {"knot1", "double-torus-example"}) {
-    const std::optional<Mesh> found = test::cgal_test_mesh(name);
-    if (!found) continue;
+  // boeing (genus 10) and femur (genus 2): the shortest cycles CGAL finds there run out along a
+  // stem and back, and are cut down to their simple non-contractible loop.
+  for (const char* name : {"knot1", "double-torus-example", "boeing", "femur"}) {
+    const std::filesystem::path file = test::cgal_mesh(name);
+    if (file.empty()) {
+      WARN("skipped: " << name << ".off not found (run scripts/fetch-test-data.sh)");
+      continue;
+    }
+    const std::optional<Mesh> found = read_repaired_mesh(file).built.mesh; // boeing's parts need welding, as zipit does
     INFO(name);
     const int g = genus(*found);
     REQUIRE(g > 0);
@@ -73,6 +80,24 @@ TEST_CASE("edge_cuts: every handle cut lowers the genus (non-contractible, non-s
     CHECK(t.components == 1);
     CHECK(t.boundary_loops == topology_summary(*found).boundary_loops + 2 * std::size_t(g));
   }
+}
+
+TEST_CASE("edge_cuts: cycles through base points are simple loops around the tube", "[edge_cuts]") {
+  const TorusOptions o{2.0, 0.7, 24};
+  const Mesh torus = make_torus(o);
+  HandleCutOptions search;
+  search.exhaustive_vertices = 0; // through base points, which need not lie on the shortest loop
+  search.base_points = 3;
+  const std::vector<EdgeCut> cuts = find_handle_cuts(torus, search); // throws on a repeated vertex
+  REQUIRE(cuts.size() == 1);
+  const std::set<std::size_t> distinct = [&] {
+    std::set<std::size_t> s;
+    for (Vertex v : cuts[0].vertices) s.insert(v.idx());
+    return s;
+  }();
+  CHECK(distinct.size() == cuts[0].vertices.size());
+  CHECK(topology_summary(cut_along(torus, cuts).mesh).genus == 0);
+  CHECK(cuts[0].length < 2 * M_PI * (o.major_radius - o.minor_radius));
 }
 
 TEST_CASE("edge_cuts: a contractible cycle cuts a disc off instead of opening the handle", "[edge_cuts]") {

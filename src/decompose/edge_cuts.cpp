@@ -257,7 +257,66 @@ std::vector<Vertex> cycle_vertices(const Mesh& mesh, const std::vector<Halfedge>
   return out;
 }
 
-// The shortest non-contractible cycle of `surface` that avoids its border, as vertices of
+using SurfacePath = CGAL::Surface_mesh_topology::Path_on_surface<Mesh>;
+using SurfaceTopology = CGAL::Surface_mesh_topology::Curves_on_surface_topology<Mesh>;
+
+// A closed walk with its back-and-forth steps cancelled. The search through a base point returns
+// a loop hung on a stem from the base (out along the stem, round the loop, back the same way).
+std::vector<Halfedge> without_spurs(const Mesh& m, const std::vector<Halfedge>& walk) {
+  std::vector<Halfedge> kept;
+  for (Halfedge h : walk) {
+    if (!kept.empty() && m.edge(kept.back()) == m.edge(h)) {
+      kept.pop_back();
+    } else {
+      kept.push_back(h);
+    }
+  }
+  std::size_t first = 0;
+  while (kept.size() >= first + 2 && m.edge(kept[first]) == m.edge(kept.back())) {
+    kept.pop_back();
+    ++first;
+  }
+  return {kept.begin() + long(first), kept.end()};
+}
+
+bool contractible(const Mesh& m, const SurfaceTopology& topology, const std::vector<Halfedge>& walk) {
+  SurfacePath path(m);
+  for (Halfedge h : walk) path.push_back(h);
+  return topology.is_contractible(path);
+}
+
+// A simple non-contractible cycle inside a non-contractible closed walk: the walk is split where
+// it meets itself, and one of the two closed parts is non-contractible, since together they make
+// the walk. Empty when the walk is not a closed edge walk.
+std::vector<Vertex> simple_cycle(const Mesh& m, const SurfaceTopology& topology, std::vector<Halfedge> walk) {
+  for (;;) {
+    walk = without_spurs(m, walk);
+    const std::vector<Vertex> vertices = cycle_vertices(m, walk);
+    if (vertices.empty()) return {};
+    std::unordered_map<std::size_t, std::size_t> seen_at;
+    std::size_t i = 0, j = 0;
+    for (std::size_t k = 0; k < vertices.size() && j == 0; ++k) {
+      const auto [it, fresh] = seen_at.emplace(vertices[k].idx(), k);
+      if (!fresh) i = it->second, j = k;
+    }
+    if (j == 0) return vertices;
+    // vertices[k] is where walk[k] starts, so walk[i, j) is closed, and so is the rest.
+    std::vector<Halfedge> inner(walk.begin() + long(i), walk.begin() + long(j)), outer;
+    outer.insert(outer.end(), walk.begin() + long(j), walk.end());
+    outer.insert(outer.end(), walk.begin(), walk.begin() + long(i));
+    walk = contractible(m, topology, inner) ? outer : inner;
+  }
+}
+
+double cycle_length(const Mesh& m, const std::vector<double>& weight, const std::vector<Vertex>& cycle) {
+  double length = 0;
+  for (std::size_t i = 0; i < cycle.size(); ++i) {
+    length += weight[m.edge(m.halfedge(cycle[i], cycle[(i + 1) % cycle.size()])).idx()];
+  }
+  return length;
+}
+
+// The shortest non-contractible simple cycle of `surface` that avoids its border, as vertices of
 // `surface`; empty when none avoids it.
 std::vector<Vertex> shortest_handle_cycle(const Mesh& surface, const HandleCutOptions& options) {
   const ClosedMesh closed = close_boundaries(surface);
@@ -270,32 +329,35 @@ std::vector<Vertex> shortest_handle_cycle(const Mesh& surface, const HandleCutOp
     weight[e.idx()] = edge_length(m, a, b) + (closed.near_border[a.idx()] || closed.near_border[b.idx()] ? 4 * total : 0.0);
   }
   const EdgeWeights wf{&m, &weight};
-  CGAL::Surface_mesh_topology::Curves_on_surface_topology<Mesh> topology(m);
-  CGAL::Surface_mesh_topology::Path_on_surface<Mesh> best(m);
+  SurfaceTopology topology(m);
+  auto darts_of = [](const SurfacePath& path) {
+    std::vector<Halfedge> darts;
+    for (std::size_t i = 0; i < path.length(); ++i) darts.push_back(path.get_ith_dart(i));
+    return darts;
+  };
+  std::vector<Vertex> best;
   // Every vertex as a base costs a Dijkstra each (minutes on the 2,775-vertex elephant); beyond
   // 16 times the base points, the farthest-point bases find the same short handles.
   const std::size_t exhaustive = std::min(options.exhaustive_vertices, 16 * options.base_points);
   if (m.number_of_vertices() <= exhaustive) {
-    best = topology.compute_shortest_non_contractible_cycle(wf);
+    best = simple_cycle(m, topology, darts_of(topology.compute_shortest_non_contractible_cycle(wf)));
   } else {
     double best_length = std::numeric_limits<double>::infinity();
     for (Vertex base : spread_vertices(m, closed.near_border, options.base_points)) {
-      auto path = topology.compute_shortest_non_contractible_cycle_with_base_point(m.halfedge(base), wf);
-      double length = 0;
-      for (std::size_t i = 0; i < path.length(); ++i) length += wf(path.get_ith_dart(i));
-      if (path.length() > 0 && length < best_length) {
+      const SurfacePath path = topology.compute_shortest_non_contractible_cycle_with_base_point(m.halfedge(base), wf);
+      std::vector<Vertex> cycle = simple_cycle(m, topology, darts_of(path));
+      if (cycle.empty()) continue;
+      const double length = cycle_length(m, weight, cycle);
+      if (length < best_length) {
         best_length = length;
-        best = path;
+        best = std::move(cycle);
       }
     }
   }
-  std::vector<Halfedge> darts;
-  for (std::size_t i = 0; i < best.length(); ++i) darts.push_back(best.get_ith_dart(i));
-  std::vector<Vertex> cycle = cycle_vertices(m, darts);
-  for (Vertex v : cycle) {
+  for (Vertex v : best) {
     if (closed.near_border[v.idx()]) return {};
   }
-  return cycle;
+  return best;
 }
 
 } // namespace
