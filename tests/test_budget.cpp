@@ -149,6 +149,9 @@ TEST_CASE("budget: the limits themselves are checked", "[budget][errors]") {
   l = WorkLimits{};
   l.max_spacing_fraction = 1.5;
   REQUIRE_THROWS_WITH(l.validate(), Contains("limits.max_spacing_fraction"));
+  l = WorkLimits{};
+  l.max_param_energy = -1;
+  REQUIRE_THROWS_WITH(l.validate(), Contains("limits.max_param_energy"));
   CHECK_NOTHROW(WorkLimits{}.validate());
 }
 
@@ -276,5 +279,30 @@ TEST_CASE("pipeline: a mesh far above the working resolution is simplified, or r
     const PipelineResult r = run_pipeline(capsule, o);
     CHECK(r.mesh.number_of_faces() == capsule.number_of_faces());
     CHECK(r.simplified.note.empty());
+  }
+}
+
+TEST_CASE("budget: a parameterization that stretches its cylinders is refused, after retries with K from the shape", "[budget][errors]") {
+  const TShape tee = make_t_shape();
+  PipelineOptions o = t_options(tee);
+  CHECK_NOTHROW(run_pipeline(tee.mesh, o)); // the T's energy is close to 4
+  std::vector<std::string> started;
+  o.stage_started = [&](const std::string& s) { started.push_back(s); };
+  o.limits.max_param_energy = 4; // nothing is flatter than an isometry: every start is "stretched"
+  SECTION("a labels file is not second-guessed") {
+    REQUIRE_THROWS_WITH(run_pipeline(tee.mesh, o), Contains("could not be flattened") && Contains("cylinder "));
+    CHECK(started == std::vector<std::string>{"decompose", "param"});
+  }
+  SECTION("K from the shape: two more cylinders, twice, before the refusal") {
+    o.labels.clear();
+    o.auto_k = -1;
+    REQUIRE_THROWS_WITH(run_pipeline(tee.mesh, o), Contains("could not be flattened"));
+    CHECK(started == std::vector<std::string>{"decompose", "param", "decompose", "param", "decompose", "param"});
+  }
+  SECTION("an explicit K is kept") {
+    o.labels.clear();
+    o.auto_k = 3;
+    REQUIRE_THROWS_WITH(run_pipeline(tee.mesh, o), Contains("could not be flattened"));
+    CHECK(started == std::vector<std::string>{"decompose", "param"});
   }
 }

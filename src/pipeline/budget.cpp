@@ -76,6 +76,7 @@ void WorkLimits::validate() const {
   positive(min_simplified_faces, "min_simplified_faces");
   positive(max_input_faces, "max_input_faces");
   positive(max_sheets, "max_sheets");
+  positive(max_param_energy, "max_param_energy");
   if (max_spacing_fraction > 1) {
     throw OptionError("limits.max_spacing_fraction", "must be at most 1 (got " + short_number(max_spacing_fraction) + ")");
   }
@@ -211,6 +212,23 @@ double widest_default_width(const Decomposition& d, const Parameterization& para
     width = std::min(width, 0.4 * param.cylinders[std::size_t(c)].width / (fermat ? 2 : 1));
   }
   return width;
+}
+
+void check_param_stretch(const Decomposition& d, const Parameterization& param, const WorkLimits& limits) {
+  if (!(param.energy > limits.max_param_energy) && std::isfinite(param.energy)) return;
+  // The cylinder whose rectangle l x h is largest against its surface area is the one stretched.
+  std::size_t worst = 0;
+  double worst_ratio = 0;
+  for (std::size_t c = 0; c < d.cylinders.size() && c < param.cylinders.size(); ++c) {
+    const double area = surface_area(d.cylinders[c].cut.mesh);
+    const double ratio = param.cylinders[c].width * param.cylinders[c].height / std::max(area, 1e-300);
+    if (ratio > worst_ratio) worst = c, worst_ratio = ratio;
+  }
+  throw Error("the cylinders could not be flattened without stretching them (energy " + short_number(param.energy) +
+              " after " + std::to_string(param.iterations) + " iterations" + (param.converged ? "" : ", not converged") +
+              "; 4 is no stretch, more than " + short_number(limits.max_param_energy) +
+              " is unusable); cylinder " + std::to_string(worst) + " is laid out on " + short_number(worst_ratio) +
+              " times its area; try --auto with another K, or a labels file (zipit decompose writes one to edit)");
 }
 
 void check_ribbon_widths(const Mesh& mesh_mm, const Decomposition& d, const Parameterization& param,

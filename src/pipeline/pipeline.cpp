@@ -122,11 +122,12 @@ void simplify_stage(const PipelineOptions& o, PipelineResult& r) {
   r.simplified = simplify_mesh(r.mesh, target);
 }
 
-void decompose_stage(const PipelineOptions& o, PipelineResult& r) {
+// `auto_k` overrides o.auto_k (0: K from the shape).
+void decompose_stage(const PipelineOptions& o, int auto_k, PipelineResult& r) {
   SurfaceDecomposition s;
   if (o.labels.empty()) {
     AutoSurfaceOptions a;
-    a.k = std::max(0, o.auto_k);
+    a.k = std::max(0, auto_k);
     a.max_k = max_auto_k(r.mesh, o.limits);
     s = auto_decompose_surface(r.mesh, a);
   } else {
@@ -210,9 +211,26 @@ PipelineResult run_pipeline(const Mesh& input, const PipelineOptions& o) {
     return stage != o.stop_after;
   };
   [&] {
-    if (!run(PipelineStage::decompose, "decomposition", [&] { decompose_stage(o, r); })) return;
-    check_windings_work(r.decomposition, o.spiral, estimate.width_mm, o.limits);
-    if (!run(PipelineStage::param, "param", [&] { param_stage(o, r); })) return;
+    // With K from the shape, cylinders that cannot be flattened (a thin handle or limb inside a
+    // larger one) are tried again with two more cylinders, twice, which gives them their own.
+    const bool may_retry = o.labels.empty() && o.auto_k <= 0;
+    const Mesh undecomposed = may_retry ? r.mesh : Mesh();
+    std::vector<std::string> retry_notes;
+    for (int attempt = 0, k = std::max(0, o.auto_k);; ++attempt) {
+      if (!run(PipelineStage::decompose, "decomposition", [&] { decompose_stage(o, k, r); })) return;
+      r.decomposition_notes.insert(r.decomposition_notes.begin(), retry_notes.begin(), retry_notes.end());
+      check_windings_work(r.decomposition, o.spiral, estimate.width_mm, o.limits);
+      if (!run(PipelineStage::param, "param", [&] { param_stage(o, r); })) return;
+      const int used = int(r.decomposition.cylinders.size());
+      if (!may_retry || attempt == 2 || !(r.param.energy > o.limits.max_param_energy) || used + 2 > max_auto_k(undecomposed, o.limits)) {
+        check_param_stretch(r.decomposition, r.param, o.limits);
+        break;
+      }
+      retry_notes.push_back("k = " + std::to_string(used) + " cylinders could not be flattened without stretching them (energy " +
+                            detail::short_number(r.param.energy) + "); tried k = " + std::to_string(used + 2));
+      k = used + 2;
+      r.mesh = undecomposed;
+    }
     check_ribbon_widths(r.mesh, r.decomposition, r.param, o.spiral, o.size_mm, o.width_mm, o.limits);
     if (!run(PipelineStage::spiral, "spiral", [&] { spiral_stage(o, r); })) return;
     if (!run(PipelineStage::ribbon, "ribbon", [&] { ribbon_stage(r); })) return;

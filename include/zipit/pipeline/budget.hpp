@@ -46,6 +46,10 @@ struct WorkLimits {
   double max_input_faces = 8e6;
   /// Sheets of the bed the cut plan may take.
   double max_sheets = 100;
+  /// A parameterization above this normalized symmetric Dirichlet energy (4: no stretch; the
+  /// meshes zipit zips end below 30) stretches its cylinders hundreds of times: the curve on it
+  /// would need millions of samples to keep its spacing, and would not follow the surface.
+  double max_param_energy = 1000;
 
   /// Throws zipit::OptionError("limits.<field>") for a limit that is not a positive number
   /// (max_spacing_fraction: in (0, 1]).
@@ -96,6 +100,10 @@ void check_sheets(int sheets, double bed_width_mm, double bed_height_mm, const W
 /// against max_samples. Throws OptionError("spiral.windings") with a winding count that works.
 void check_windings_work(const Decomposition& decomposition, const SpiralOptions& spiral, double width_mm,
                          const WorkLimits& limits);
+
+/// After the parameterization: its energy against max_param_energy. Throws zipit::Error naming
+/// the most stretched cylinder (uv area over surface area) and what to try instead.
+void check_param_stretch(const Decomposition& decomposition, const Parameterization& param, const WorkLimits& limits);
 
 /// The widest ribbon every cylinder holds with room to spare: 40% of its loop length l (20% on
 /// a Fermat cylinder, which holds two lines). default_width() is the smaller of this and area / 10 m.
