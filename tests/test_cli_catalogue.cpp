@@ -147,6 +147,17 @@ TEST_CASE("cli make: every entry of the bad-input catalogue exits with 2, one li
   zipit::write_mesh(d / "capsule.off", zipit::make_capsule());
   const zipit::Mesh capsule = zipit::read_mesh(d / "capsule.off").mesh;
   const zipit::Mesh tee = zipit::read_mesh(test::project_data("t_shape.off")).mesh;
+  // A torus with every face in region 0, and `cut` lines round vertex 0's ring: all of it (a
+  // contractible cycle, which cuts a disc off the region) or every other vertex (no mesh edges).
+  const zipit::Mesh torus = zipit::make_torus({2.0, 0.7, 16});
+  zipit::write_mesh(d / "torus.off", torus);
+  std::string ring, ring_skipping;
+  int corner = 0;
+  for (zipit::Vertex w : CGAL::vertices_around_target(torus.halfedge(zipit::Vertex(0)), torus)) {
+    ring += " " + std::to_string(w.idx());
+    if (corner++ % 2 == 0) ring_skipping += " " + std::to_string(w.idx());
+  }
+  const std::string torus_zeros = zeros(torus, 0);
   fs::create_directories(d / "folder.off");
   fs::create_symlink(d / "loop_b.off", d / "loop_a.off");
   fs::create_symlink(d / "loop_a.off", d / "loop_b.off");
@@ -237,6 +248,10 @@ TEST_CASE("cli make: every entry of the bad-input catalogue exits with 2, one li
       {"a region with three loops", mesh + " --labels " + file("one.labels", labels_by_height(tee, [](double) { return 0; })),
        "has too many boundaries"},
       // -- the options
+      {"a cut line off the mesh's edges", quoted(d / "torus.off") + " --labels " + file("skip.labels", torus_zeros + "cut" + ring_skipping + "\n"),
+       "are not joined by a mesh edge; a cut must run along mesh edges"},
+      {"a cut line that leaves a region that is not a cylinder", quoted(d / "torus.off") + " --labels " + file("ring.labels", torus_zeros + "cut" + ring + "\n"),
+       "region 0 is split into separate parts"},
       {"--auto and --labels together", t + " --auto 3", "--auto"},
       {"neither --auto nor --labels", mesh, "--labels"},
       {"--order naming a missing cylinder", t + " --order 0,1,7", "cylinder 7"},
