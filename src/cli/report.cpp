@@ -86,6 +86,8 @@ json ribbon_report(const PipelineResult& run) {
               {"min_turn_radius_mm", measure_zipper(run.ribbon, run.layout).min_turn_radius},
               {"hausdorff_mm", m.hausdorff},
               {"hausdorff_rel", m.hausdorff / m.bbox_diagonal},
+              {"ribbon_to_surface_mm", m.ribbon_to_surface},
+              {"surface_to_ribbon_mm", m.surface_to_ribbon},
               {"mean_distance_rel", m.mean_distance / m.bbox_diagonal}};
 }
 

@@ -515,10 +515,11 @@ RibbonMetrics measure_ribbon(const Ribbon& ribbon, const Mesh& surface, std::siz
     mean += dist;
     worst = std::max(worst, dist);
   }
+  m.ribbon_to_surface = worst;
   for (const Point_3& p : samples_on(triangles_of(surface, face_cylinder), samples)) {
-    worst = std::max(worst, std::sqrt(CGAL::to_double(to_ribbon.squared_distance(p))));
+    m.surface_to_ribbon = std::max(m.surface_to_ribbon, std::sqrt(CGAL::to_double(to_ribbon.squared_distance(p))));
   }
-  m.hausdorff = worst;
+  m.hausdorff = std::max(m.ribbon_to_surface, m.surface_to_ribbon);
   m.mean_distance = from_ribbon.empty() ? 0 : mean / double(from_ribbon.size());
   return m;
 }

@@ -140,6 +140,9 @@ struct RibbonMetrics {
   std::size_t triangles = 0, interior_vertices = 0;
   double width_mean = 0, width_cv = 0;   ///< ruling lengths in 3D
   double hausdorff = 0, mean_distance = 0; ///< between ribbon and surface, both directions sampled
+  /// The two one-sided parts of `hausdorff`: how far the zipped ribbon strays from the surface,
+  /// and how far a point of the surface is from the ribbon (gaps: turns, fills, open ends).
+  double ribbon_to_surface = 0, surface_to_ribbon = 0;
   double bbox_diagonal = 0;              ///< of the surface, for the relative figures
 };
 
