@@ -60,7 +60,7 @@ zipit_module(param DEPENDS zipit::decompose zipit::atlas SOURCES
   src/param/parameterization.cpp src/param/openmp_inline.cpp src/param/cylinder_atlas_from_param.cpp)
 zipit_module(spiral DEPENDS zipit::atlas SOURCES
   src/spiral/uv_locator.cpp src/spiral/height_warp.cpp src/spiral/spiral_options.cpp
-  src/spiral/spiral.cpp)
+  src/spiral/spiral.cpp src/spiral/curve_smoothing.cpp)
 zipit_module(ribbon DEPENDS zipit::spiral SOURCES
   src/ribbon/ribbon.cpp src/ribbon/ribbon_boundary.cpp src/ribbon/polygon_fill.cpp
   src/ribbon/outline_flips.cpp)

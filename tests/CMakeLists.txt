@@ -23,6 +23,7 @@ add_executable(zipit_tests
   test_cut_plan.cpp
   test_preview.cpp
   test_spiral.cpp
+  test_curve_smoothing.cpp
   test_ribbon.cpp
   test_ribbon_fills.cpp
   test_unfold.cpp

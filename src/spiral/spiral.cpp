@@ -9,6 +9,7 @@
 
 #include "zipit/mesh/detail/stats.hpp"
 #include "zipit/mesh/error.hpp"
+#include "zipit/spiral/detail/curve_smoothing.hpp"
 #include "zipit/spiral/detail/height_warp.hpp"
 #include "zipit/spiral/detail/uv_locator.hpp"
 
@@ -303,8 +304,13 @@ Spiral make_spiral(const CylinderAtlas& atlas, const SpiralOptions& options) {
   sp.heights = options.heights;
   LineSampler sampler(atlas, options, sp);
   for (std::size_t li = 0; li < sp.lines.size(); ++li) sampler.sample(li);
-  measure_arc_length(sp);
   find_rulings(sp, n);
+  if (options.smoothing_steps > 0) {
+    detail::smooth_curve_on_surface(atlas, sp, options.smoothing_steps, sp.spacing_mean, options.smoothing_shift);
+    sp.rulings.clear();
+    find_rulings(sp, n);
+  }
+  measure_arc_length(sp);
   measure_kinks(sp);
   return sp;
 }

@@ -101,6 +101,11 @@ void SpiralOptions::validate(const std::vector<std::vector<int>>& adjacency) con
     throw OptionError("spiral.sample_spacing", "must be 0 (pick one) or positive (got " +
                                                    short_number(sample_spacing) + ")");
   }
+  if (smoothing_steps < 0) throw OptionError("spiral.smoothing_steps", "must be 0 (none) or positive");
+  if (!(smoothing_shift >= 0 && smoothing_shift <= 0.5)) {
+    throw OptionError("spiral.smoothing_shift", "must be a fraction of the spacing in [0, 0.5] (got " +
+                                                    short_number(smoothing_shift) + ")");
+  }
 }
 
 void SpiralOptions::validate(const CylinderAtlas& atlas) const { validate(atlas.adjacency()); }

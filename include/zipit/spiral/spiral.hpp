@@ -57,10 +57,18 @@ struct SpiralOptions {
   /// Curve samples per unit of parameter x (0: about four per `width`). Samples of all lines of
   /// a cylinder share one x grid, so samples of adjacent windings line up (the rulings).
   double sample_spacing = 0;
+  /// Taubin smoothing steps of the lifted curve on the surface (detail/curve_smoothing.hpp):
+  /// a line straight in the domain kinks on the surface where the parameterization does, and
+  /// the flat outline then turns too tightly for a zipper. 0: the curve as lifted.
+  int smoothing_steps = 8;
+  /// How far smoothing may move a sample from where it was lifted, as a fraction of the mean
+  /// spacing of adjacent windings (so the spacing stays within that fraction).
+  double smoothing_shift = 0.15;
 
   /// Checks the options against a cylinder graph (per cylinder its neighbours, sorted) before
   /// there is an atlas. Throws zipit::OptionError naming the field ("spiral.width",
-  /// "spiral.windings", "spiral.order", "spiral.passing", "spiral.sample_spacing").
+  /// "spiral.windings", "spiral.order", "spiral.passing", "spiral.sample_spacing",
+  /// "spiral.smoothing_steps", "spiral.smoothing_shift").
   void validate(const std::vector<std::vector<int>>& adjacency) const;
   /// The same against the atlas's charts and their adjacency.
   void validate(const CylinderAtlas& atlas) const;
