@@ -103,3 +103,29 @@ TEST_CASE("curve smoothing: impossible smoothing options are refused by name", "
   so.smoothing_steps = -1;
   REQUIRE_THROWS_WITH(make_spiral(h.atlas, so), Catch::Contains("spiral.smoothing_steps"));
 }
+
+TEST_CASE("curve smoothing: on the T the crossings keep their kinks and the windings their spacing", "[spiral]") {
+  TShapeOptions o;
+  o.resolution = 10;
+  const TShape t = make_t_shape(o);
+  const Decomposition d = decompose(t.mesh, t.labels);
+  const CylinderAtlas atlas = cylinder_atlas_from_param(t.mesh, d, parameterize(t.mesh, d));
+  SpiralOptions so;
+  so.width = 0.5;
+  so.smoothing_steps = 0;
+  const Spiral raw = make_spiral(atlas, so);
+  so.smoothing_steps = 8;
+  const Spiral smoothed = make_spiral(atlas, so);
+  REQUIRE(raw.points.size() == smoothed.points.size());
+  REQUIRE(raw.kink_degrees.size() == smoothed.kink_degrees.size());
+  REQUIRE(!raw.kink_degrees.empty());
+  for (std::size_t k = 0; k < raw.kink_degrees.size(); ++k) {
+    CHECK(smoothed.kink_degrees[k] == Approx(raw.kink_degrees[k]).margin(1e-9));
+  }
+  for (std::size_t i = 0; i < raw.points.size(); ++i) {
+    REQUIRE((smoothed.points[i].position - raw.points[i].position).norm() <=
+            1.5 * so.smoothing_shift * raw.spacing_mean + 1e-9);
+    REQUIRE(smoothed.points[i].cylinder == raw.points[i].cylinder);
+  }
+  CHECK(smoothed.spacing_cv <= raw.spacing_cv + 0.01);
+}
