@@ -11,6 +11,14 @@ if(TARGET CGAL::Eigen3_support)
 else()
   target_compile_definitions(bench_param PRIVATE CGAL_EIGEN3_ENABLED)
 endif()
+# zipit vs CGAL's ARAP on one cut disk (docs/benchmarks.md).
+add_executable(bench_compare bench_compare.cpp)
+target_link_libraries(bench_compare PRIVATE zipit::zipit zipit_openmp_hook)
+if(TARGET CGAL::Eigen3_support)
+  target_link_libraries(bench_compare PRIVATE CGAL::Eigen3_support)
+else()
+  target_compile_definitions(bench_compare PRIVATE CGAL_EIGEN3_ENABLED)
+endif()
 # The same benchmark without zipit_openmp_hook, as a program that links the installed library
 # runs it: what the hook saves.
 add_executable(bench_param_no_hook bench_param.cpp)
