@@ -2,7 +2,9 @@
 
 #include <cmath>
 
+#include "test_support.hpp"
 #include "zipit/mesh/error.hpp"
+#include "zipit/mesh/repair.hpp"
 #include "zipit/mesh/shapes.hpp"
 #include "zipit/pipeline/pipeline.hpp"
 
@@ -81,4 +83,22 @@ TEST_CASE("pipeline: bad options are named by the library's field paths", "[pipe
   o = t_options(tee);
   o.size_mm = 0;
   REQUIRE_THROWS_WITH(o.validate(), Catch::Matchers::StartsWith("size_mm: "));
+}
+
+TEST_CASE("pipeline: where the smoothed curve's rulings cross, the ribbon is built on the curve as lifted", "[pipeline][cgal][slow]") {
+  const std::filesystem::path file = test::cgal_mesh("helmet"); // its smoothed curve makes two rulings cross
+  if (file.empty()) {
+    WARN("skipped: helmet.off not found (run scripts/fetch-test-data.sh)");
+    return;
+  }
+  const Mesh helmet = read_repaired_mesh(file).built.mesh;
+  PipelineOptions o;
+  o.auto_k = -1;
+  o.stop_after = PipelineStage::ribbon;
+  const PipelineResult r = run_pipeline(helmet, o);
+  REQUIRE(r.spiral_notes.size() == 1);
+  CHECK(r.spiral_notes[0].find("not smoothed") != std::string::npos);
+  CHECK(r.ribbon.mesh().number_of_faces() > 0);
+  o.spiral.smoothing_steps = 0; // the same ribbon, asked for directly
+  CHECK(run_pipeline(helmet, o).ribbon.mesh().number_of_faces() == r.ribbon.mesh().number_of_faces());
 }

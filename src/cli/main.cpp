@@ -303,6 +303,7 @@ json make_report(const zipit::cli::MakeArgs& a, const zipit::Mesh& mesh, const z
   report["param"] = zipit::cli::param_report(run.param);
   report["spiral"] = zipit::cli::spiral_report(run.spiral);
   report["spiral"]["width_mm"] = run.width_mm;
+  report["spiral"]["notes"] = run.spiral_notes;
   if (whole_run) {
     report["ribbon"] = zipit::cli::ribbon_report(run);
     report["unfold"] = zipit::cli::unfold_report(run);
@@ -355,6 +356,7 @@ void print_make_summary(const zipit::cli::MakeArgs& a, const zipit::PipelineResu
             << run.width_mm << " mm\n";
   if (!run.simplified.note.empty()) std::cout << "  note      " << run.simplified.note << "\n";
   for (const std::string& note : run.decomposition_notes) std::cout << "  note      " << note << "\n";
+  for (const std::string& note : run.spiral_notes) std::cout << "  note      " << note << "\n";
   std::cout << "  zipper    " << run.spiral.length / 1000 << " m";
   if (whole_run) {
     std::cout << ", " << zipit::cli::count_of(run.plan.markers, "marker") << " every " << run.plan.marker_spacing << " mm\n"

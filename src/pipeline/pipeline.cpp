@@ -149,16 +149,26 @@ void param_stage(const PipelineOptions& o, PipelineResult& r) {
   r.atlas = cylinder_atlas_from_param(r.mesh, r.decomposition, r.param);
 }
 
-void spiral_stage(const PipelineOptions& o, PipelineResult& r) {
+void spiral_stage(const PipelineOptions& o, PipelineResult& r, bool smoothed = true) {
   SpiralOptions so = o.spiral;
+  if (!smoothed) so.smoothing_steps = 0;
   so.order = so.order.empty() ? default_order(r.atlas) : so.order;
   r.width_mm = o.width_mm > 0 ? o.width_mm : default_width(r.mesh, r.decomposition, r.param, so.order);
   so.width = r.width_mm;
   r.spiral = make_spiral(r.atlas, so);
 }
 
-void ribbon_stage(PipelineResult& r) {
-  r.ribbon = make_ribbon(r.mesh, r.atlas, r.spiral);
+void ribbon_stage(const PipelineOptions& o, PipelineResult& r) {
+  try {
+    r.ribbon = make_ribbon(r.mesh, r.atlas, r.spiral);
+  } catch (const Error& e) {
+    // Smoothing moves samples across the curve; where windings run close (helmet.off) that can
+    // make two rulings cross. The curve as lifted has none that cross by construction.
+    if (!(o.spiral.smoothing_steps > 0)) throw;
+    spiral_stage(o, r, false);
+    r.ribbon = make_ribbon(r.mesh, r.atlas, r.spiral);
+    r.spiral_notes.push_back(std::string("the curve was not smoothed: on the smoothed one, ") + e.what());
+  }
   r.ribbon_metrics = measure_ribbon(r.ribbon, r.mesh, 20000, r.decomposition.face_cylinder);
 }
 
@@ -233,7 +243,7 @@ PipelineResult run_pipeline(const Mesh& input, const PipelineOptions& o) {
     }
     check_ribbon_widths(r.mesh, r.decomposition, r.param, o.spiral, o.size_mm, o.width_mm, o.limits);
     if (!run(PipelineStage::spiral, "spiral", [&] { spiral_stage(o, r); })) return;
-    if (!run(PipelineStage::ribbon, "ribbon", [&] { ribbon_stage(r); })) return;
+    if (!run(PipelineStage::ribbon, "ribbon", [&] { ribbon_stage(o, r); })) return;
     if (!run(PipelineStage::unfold, "unfold", [&] { unfold_stage(o, r); })) return;
     run(PipelineStage::plan, "plan", [&] {
       r.plan = make_cut_plan(r.ribbon, r.layout, o.plan);

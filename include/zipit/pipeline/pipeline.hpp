@@ -89,6 +89,7 @@ struct PipelineResult {
   CylinderAtlas atlas;     ///< the parameterization as the later stages read it
   double width_mm = 0;     ///< the width used
   Spiral spiral;
+  std::vector<std::string> spiral_notes; ///< what the spiral and ribbon stages decided
   Ribbon ribbon;
   RibbonMetrics ribbon_metrics;
   Layout layout;
