@@ -24,6 +24,7 @@
 #include <CGAL/Surface_mesh_parameterization/parameterize.h>
 
 #include "bench_util.hpp"
+#include "uv_fit.hpp"
 #include "zipit/zipit.hpp"
 #include "zipit/param/initial_parameterization.hpp"
 #include "zipit/param/symmetric_dirichlet.hpp"
@@ -120,19 +121,8 @@ Run run_arap(const zipit::Mesh& cut) {
   zipit::RestTriangles rest;
   zipit::append_rest_triangles(disk, 0, rest);
   Eigen::VectorXd X = uv_vector(disk, uv);
-  if (2 * zipit::flipped_triangles(rest, X) > int(rest.area.size())) { // mirrored: as good as its mirror
-    for (Eigen::Index i = 0; i < X.size(); i += 2) X[i] = -X[i];
-  }
-  // E(s) = s^2 sum A|J|^2 + s^-2 sum A|J^-1|^2 is least at s^4 = sum A|J^-1|^2 / sum A|J|^2.
-  double sa = 0, sb = 0;
-  for (std::size_t t = 0; t < rest.area.size(); ++t) {
-    const Eigen::Matrix2d J = zipit::triangle_jacobian(rest, t, X);
-    const double det = J.determinant();
-    if (det == 0) continue;
-    sa += rest.area[t] * J.squaredNorm();
-    sb += rest.area[t] * J.squaredNorm() / (det * det); // |J^-1|^2 = |J|^2 / det^2 for 2x2
-  }
-  X *= sa > 0 && sb > 0 ? std::pow(sb / sa, 0.25) : 1.0;
+  zipit::bench::unmirror(rest, X);
+  X *= zipit::bench::best_uniform_scale(rest, X);
   r.flipped = zipit::flipped_triangles(rest, X);
   r.energy = zipit::symmetric_dirichlet_energy(rest, X);
   return r;

@@ -22,6 +22,7 @@
 #include <CGAL/Surface_mesh_parameterization/parameterize.h>
 
 #include "bench_util.hpp"
+#include "uv_fit.hpp"
 #include "zipit/zipit.hpp"
 #include "zipit/param/symmetric_dirichlet.hpp"
 
@@ -102,22 +103,8 @@ void run_arap(const std::string& name, const zipit::Mesh& mesh, const zipit::Dec
       X[2 * Eigen::Index(v.idx())] = uvmap[v].x();
       X[2 * Eigen::Index(v.idx()) + 1] = uvmap[v].y();
     }
-    // A mirrored result (every triangle reversed) is as good as its mirror image.
-    if (2 * zipit::flipped_triangles(rest, X) > int(rest.area.size())) {
-      for (Eigen::Index i = 0; i < X.size(); i += 2) X[i] = -X[i];
-      ++mirrored;
-    }
-    // Optimal uniform scale s: E(s) = s^2 sum A|J|^2 + s^-2 sum A|J^-1|^2, least at
-    // s^4 = sum A|J^-1|^2 / sum A|J|^2.
-    double a = 0, b = 0;
-    for (std::size_t t = 0; t < rest.area.size(); ++t) {
-      const Eigen::Matrix2d J = zipit::triangle_jacobian(rest, t, X);
-      const double det = J.determinant();
-      if (det == 0) continue;
-      a += rest.area[t] * J.squaredNorm();
-      b += rest.area[t] * J.squaredNorm() / (det * det); // |J^-1|^2 = |J|^2 / det^2 for 2x2
-    }
-    const double s = a > 0 && b > 0 ? std::pow(b / a, 0.25) : 1.0;
+    if (zipit::bench::unmirror(rest, X)) ++mirrored;
+    const double s = zipit::bench::best_uniform_scale(rest, X);
     std::vector<Eigen::Vector2d> uv(disk.number_of_vertices());
     for (std::size_t i = 0; i < uv.size(); ++i) uv[i] = s * Eigen::Vector2d(X[2 * Eigen::Index(i)], X[2 * Eigen::Index(i) + 1]);
     Eigen::VectorXd Xs = s * X;
