@@ -71,10 +71,10 @@ double periodic_distance(const Eigen::Vector2d& a, const Eigen::Vector2d& b, dou
 // Per sample whether it lies within `reach` samples of a kink: a sample where the curve turns
 // within the surface's tangent plane (geodesically: the surface's own bending is not counted)
 // tighter than `radius`. Elsewhere the lifted curve is left exactly as it was.
-std::vector<double> kink_mask(const Spiral& sp, const std::vector<std::unique_ptr<ChartProjector>>& projectors,
-                              const std::vector<char>& fixed, double radius, int reach) {
+std::vector<char> kink_mask(const Spiral& sp, const std::vector<std::unique_ptr<ChartProjector>>& projectors,
+                            const std::vector<char>& fixed, double radius, int reach) {
   const std::size_t n = sp.points.size();
-  std::vector<double> mask(n, 0.0);
+  std::vector<char> mask(n, 0);
   for (std::size_t i = 1; i + 1 < n; ++i) {
     if (fixed[i] || !projectors[std::size_t(sp.points[i].cylinder)]) continue;
     const Eigen::Vector3d nrm = projectors[std::size_t(sp.points[i].cylinder)]->normal(sp.points[i].position);
@@ -118,7 +118,7 @@ void smooth_curve_on_surface(const CylinderAtlas& atlas, Spiral& sp, int steps, 
   // smoothing reaches six samples (about 1.5 ribbon widths) either side of one.
   const double kink_radius = 0.35;
   const int kink_reach = 6;
-  const std::vector<double> mask = kink_mask(sp, projectors, fixed, kink_radius * spacing, kink_reach);
+  const std::vector<char> mask = kink_mask(sp, projectors, fixed, kink_radius * spacing, kink_reach);
   std::vector<Eigen::Vector3d> sampled(n);
   std::vector<Eigen::Vector2d> sampled_uv(n);
   for (std::size_t i = 0; i < n; ++i) sampled[i] = sp.points[i].position, sampled_uv[i] = sp.points[i].uv;
