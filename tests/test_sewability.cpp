@@ -101,6 +101,31 @@ TEST_CASE("sewability: a wide strip passes, a short stub is a sliver", "[sewabil
   CHECK(bad.violations[0].value == Approx(10)); // 10 mm of zipper < 2 widths
 }
 
+TEST_CASE("sewability: a kink of the zipper is reported on its side, at its arc length", "[sewability]") {
+  // A strip 10 mm wide and 300 mm long, a point every 2 mm, whose left side juts out 2 mm at
+  // 150 mm along it.
+  RibbonBoundary b = test::strip_boundary(
+      151, [](int i) { return Eigen::Vector3d(2 * i, i == 75 ? -2 : 0, 0); },
+      [](int i) { return Eigen::Vector3d(2 * i, 10, 0); });
+  for (RibbonVertex& v : b.cycle) v.arc_length *= 2;
+  const Ribbon ribbon = triangulate_ribbon(b);
+  const Sewability s = check_sewability(ribbon, unfold(ribbon), 10);
+  REQUIRE(s.violations.size() == 1);
+  const SewabilityViolation& v = s.violations[0];
+  CHECK(v.kind == "turn_radius");
+  CHECK(v.edge == "zipper left");
+  CHECK(v.arc == Approx(150));
+  CHECK(v.value < v.bound);
+  // A sliver names no edge and no arc.
+  const Ribbon stub = triangulate_ribbon(test::strip_boundary(
+      2, [](int i) { return Eigen::Vector3d(10 * i, 0, 0); }, [](int i) { return Eigen::Vector3d(10 * i, 10, 0); }));
+  const Sewability short_one = check_sewability(stub, unfold(stub), 10);
+  REQUIRE(short_one.violations.size() == 1);
+  CHECK(short_one.violations[0].kind == "sliver");
+  CHECK(short_one.violations[0].edge.empty());
+  CHECK(std::isnan(short_one.violations[0].arc));
+}
+
 TEST_CASE("sewability: bad bounds are named by their field", "[sewability]") {
   test::check_rejected<SewabilityBounds>({
       {[](SewabilityBounds& b) { b.min_turn_radius = -1; }, "sewability.min_turn_radius"},

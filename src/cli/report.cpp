@@ -150,6 +150,8 @@ json sewability_report(const Sewability& s) {
                           {"position", {v.position.x(), v.position.y()}},
                           {"value_mm", v.value},
                           {"bound_mm", v.bound}});
+    if (!v.edge.empty()) violations.back()["edge"] = v.edge;
+    if (std::isfinite(v.arc)) violations.back()["arc_mm"] = v.arc;
   }
   return json{{"bounds",
                {{"min_turn_radius_mm", b.min_turn_radius},

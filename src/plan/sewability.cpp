@@ -229,8 +229,13 @@ void check_turns(const PieceOutline& o, const SewabilityBounds& b, double guard,
     for (double x : r) {
       if (std::isfinite(x)) out.min_turn_radius = out.min_turn_radius > 0 ? std::min(out.min_turn_radius, x) : x;
     }
+    const char* edge = o.kind[first] == EdgeKind::open          ? "open boundary"
+                       : o.side[first] == int(RibbonSide::left) ? "zipper left"
+                                                                : "zipper right";
     for (const TightTurn& t : tight_turns(line, b.turn_window, guard, b.min_turn_radius, 5 * b.min_turn_radius)) {
-      out.violations.push_back({"turn_radius", piece, sheet, line[t.vertex], t.radius, b.min_turn_radius});
+      SewabilityViolation v{"turn_radius", piece, sheet, line[t.vertex], t.radius, b.min_turn_radius, edge, std::nan("")};
+      if (o.kind[first] == EdgeKind::zipper) v.arc = o.arc[(first + t.vertex) % m];
+      out.violations.push_back(v);
     }
   }
 }
@@ -309,7 +314,7 @@ void check_self_distance(const PieceOutline& o, const SewabilityBounds& b, int p
   for (const SelfApproach& a : self_approaches(o.points, 4 * b.min_self_distance, b.self_neighbourhood, zipped_together)) {
     out.min_self_distance = out.min_self_distance > 0 ? std::min(out.min_self_distance, a.distance) : a.distance;
     if (a.distance < b.min_self_distance) {
-      out.violations.push_back({"self_approach", piece, sheet, a.position, a.distance, b.min_self_distance});
+      out.violations.push_back({"self_approach", piece, sheet, a.position, a.distance, b.min_self_distance, {}, std::nan("")});
     }
   }
 }
@@ -331,9 +336,9 @@ void check_sliver(const PieceOutline& o, double width, const SewabilityBounds& b
   centre /= double(m);
   const double zipper = std::max(left, right), thickness = perimeter > 0 ? 2 * std::abs(area) / perimeter : 0;
   if (zipper < b.sliver_widths * width) {
-    out.violations.push_back({"sliver", piece, sheet, centre, zipper, b.sliver_widths * width});
+    out.violations.push_back({"sliver", piece, sheet, centre, zipper, b.sliver_widths * width, {}, std::nan("")});
   } else if (thickness < 0.5 * width) {
-    out.violations.push_back({"sliver", piece, sheet, centre, thickness, 0.5 * width});
+    out.violations.push_back({"sliver", piece, sheet, centre, thickness, 0.5 * width, {}, std::nan("")});
   }
 }
 

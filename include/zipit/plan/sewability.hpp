@@ -7,6 +7,7 @@
 // each flat piece's outline (FlatPiece::outline()) and list every place that breaks a bound;
 // the plan is still made, the caller decides what to tell the user.
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,12 @@ struct SewabilityViolation {
   Eigen::Vector2d position = Eigen::Vector2d::Zero(); ///< on the sheet, mm
   double value = 0;   ///< the measured radius, distance or length, mm
   double bound = 0;   ///< the bound it breaks, mm
+  /// For a turn: the outline it is on, "zipper left", "zipper right" or "open boundary";
+  /// empty for the other kinds.
+  std::string edge;
+  /// For a turn on the zipper: the zipper's arc length there, mm (the tape's marker numbers
+  /// count it); NaN elsewhere.
+  double arc = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct Sewability {
