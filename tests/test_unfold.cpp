@@ -266,9 +266,15 @@ TEST_CASE("unfold: a piece never comes closer to itself than the clearance; 0 cu
   CHECK(kept.pieces_unbounded_bed == 2);
   CHECK(approaches(kept) == 0);
   check_placed(ribbon, kept, uo);
-  // A slot wider than the clearance is left alone.
+  // A slot wider than the clearance is left alone, and the plan's check, told nothing, measures
+  // against the clearance the layout was cut with (2 mm for one cut with none).
   uo.clearance = 0.5;
-  CHECK(unfold(ribbon, uo).pieces.size() == 1);
+  const Layout narrow = unfold(ribbon, uo);
+  CHECK(narrow.pieces.size() == 1);
+  const Sewability by_layout = check_sewability(ribbon, narrow, w);
+  CHECK(by_layout.bounds.min_self_distance == 0.5);
+  for (const SewabilityViolation& v : by_layout.violations) CHECK(v.kind != "self_approach");
+  CHECK(check_sewability(ribbon, loose, w).bounds.min_self_distance == 2);
   uo.clearance = -1;
   CHECK_THROWS_AS(unfold(ribbon, uo), OptionError);
 }

@@ -37,8 +37,6 @@ inline PipelineOptions pipeline_options(const MakeArgs& a) {
   o.unfold.roll_width = a.roll;
   o.unfold.margin = a.margin;
   o.unfold.clearance = a.clearance;
-  // The plan is checked against what the cutting kept (with 0, against the default).
-  if (a.clearance > 0) o.sewability.min_self_distance = a.clearance;
   o.unfold.pieces = a.pieces == "packed" ? PieceGoal::packed : PieceGoal::fewest;
   o.plan.seam_allowance = a.seam_allowance;
   o.plan.model = std::filesystem::path(a.mesh).stem().string(); // the sheets' titles

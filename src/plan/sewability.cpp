@@ -66,9 +66,7 @@ void SewabilityBounds::validate() const {
   }
   if (!(std::isfinite(turn_window) && turn_window > 0)) throw OptionError("sewability.turn_window", "must be a positive number of mm");
   if (!non_negative(end_guard)) throw OptionError("sewability.end_guard", "must be a number of mm >= 0");
-  if (!(std::isfinite(min_self_distance) && min_self_distance > 0)) {
-    throw OptionError("sewability.min_self_distance", "must be a positive number of mm");
-  }
+  if (!non_negative(min_self_distance)) throw OptionError("sewability.min_self_distance", "must be a number of mm >= 0");
   if (!non_negative(tip_guard)) throw OptionError("sewability.tip_guard", "must be a number of mm >= 0");
   if (!non_negative(self_neighbourhood)) throw OptionError("sewability.self_neighbourhood", "must be a number of mm >= 0");
   if (!non_negative(sliver_widths)) throw OptionError("sewability.sliver_widths", "must be a number >= 0");
@@ -353,6 +351,7 @@ Sewability check_sewability(const Ribbon& ribbon, const Layout& layout, double w
   if (b.min_turn_radius == 0) b.min_turn_radius = b.turn_radius_per_width * width_mm;
   if (b.end_guard == 0) b.end_guard = width_mm;
   if (b.tip_guard == 0) b.tip_guard = 2 * width_mm;
+  if (b.min_self_distance == 0) b.min_self_distance = layout.clearance > 0 ? layout.clearance : 2;
   if (b.self_neighbourhood == 0) b.self_neighbourhood = 5 * b.min_self_distance;
   for (std::size_t pi = 0; pi < layout.pieces.size(); ++pi) {
     const FlatPiece& piece = layout.pieces[pi];

@@ -107,6 +107,7 @@ Layout unfold(const Ribbon& ribbon, const UnfoldOptions& options) {
   }
   Layout layout;
   layout.goal = options.pieces;
+  layout.clearance = options.clearance;
   detail::GrowthPlan unbounded;
   unbounded.spine = spine;
   unbounded.width = unbounded.height = std::numeric_limits<double>::infinity();

@@ -30,8 +30,9 @@ struct SewabilityBounds {
   /// measured (the curve's ends and its Fermat turns), mm; 0: the ribbon width.
   double end_guard = 0;
   /// Smallest distance between two parts of one outline, mm (a laser kerf is 0.1-0.3 mm; 2 mm
-  /// leaves material to hold a stitch).
-  double min_self_distance = 2;
+  /// leaves material to hold a stitch); 0: the clearance the layout was cut with
+  /// (Layout::clearance), or 2 mm if it kept none.
+  double min_self_distance = 0;
   /// Where the zipper meets the open boundary (its START and END, its Fermat turns) the curve
   /// runs into the boundary at a shallow angle, so the ribbon tapers to a point by design; the
   /// self-distance is not checked within this far of such a point along the outline, mm;

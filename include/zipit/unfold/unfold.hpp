@@ -36,8 +36,8 @@ struct UnfoldOptions {
   double margin = 5;  ///< free border of every sheet and gap between pieces, mm
   /// Parts of a piece far apart along the ribbon are kept at least this far apart (mm): closer
   /// is treated as an overlap and cut, since a laser kerf (0.1-0.3 mm) would join them and a
-  /// stitch needs material. 0: only true overlaps are cut. Check the plan with the same bound
-  /// (SewabilityBounds::min_self_distance).
+  /// stitch needs material. 0: only true overlaps are cut. check_sewability() measures the plan
+  /// against the same bound unless told otherwise (SewabilityBounds::min_self_distance).
   double clearance = 2;
   PieceGoal pieces = PieceGoal::fewest;
   /// Throws zipit::OptionError naming the field ("unfold.bed_width", "unfold.margin", ...).
@@ -105,6 +105,7 @@ struct Layout {
   /// The pieces on an unbounded bed (only overlaps cut): no bed can give fewer.
   int pieces_unbounded_bed = 0;
   PieceGoal goal = PieceGoal::fewest; ///< what the cutting aimed at (UnfoldOptions::pieces)
+  double clearance = 0;        ///< what the cutting kept pieces from themselves (UnfoldOptions::clearance), mm
   double utilization = 0;      ///< piece area / sheet area, over all sheets
   double max_edge_error = 0;   ///< largest |flat - 3D| edge length, mm
   int flipped = 0;             ///< flat triangles with negative orientation: 0 (unfold() throws otherwise)
