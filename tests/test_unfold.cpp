@@ -427,3 +427,36 @@ TEST_CASE("unfold: --pieces packed cuts more, shorter pieces where that saves sh
   for (const PieceCut& c : packed.cuts) CHECK(c.ruling);
   check_placed(ribbon, packed, uo);
 }
+
+TEST_CASE("unfold: a run without rulings at the ribbon's end is cut where it leaves no sliver", "[unfold]") {
+  // 62 long, 2 wide, rulings across the first 30 only: the rest is one fill, as around a cap's
+  // last winding. Pieces at most about 30 long: the second piece holds no ruling, so the
+  // greedy cuts it at the step that leaves the bed, and the ribbon's end comes off as a sliver.
+  const int n = 63;
+  RibbonBoundary b = test::strip_boundary(
+      n, [](int i) { return Eigen::Vector3d(i, 0, 0); }, [](int i) { return Eigen::Vector3d(i, 2, 0); });
+  b.rulings.erase(std::remove_if(b.rulings.begin(), b.rulings.end(), [](const auto& r) { return r[0] > 30; }),
+                  b.rulings.end());
+  const Ribbon ribbon = triangulate_ribbon(b);
+  UnfoldOptions uo;
+  uo.margin = 0.5;
+  uo.bed_width = 31, uo.bed_height = 3.5;
+  detail::GrowthPlan plan;
+  plan.spine = detail::ribbon_spine(ribbon);
+  plan.width = 30, plan.height = 2.5;
+  const detail::Growth greedy = detail::grow_greedy(ribbon, plan);
+  double shortest_greedy = inf;
+  for (const detail::PieceDraft& d : greedy.pieces) {
+    double lo = inf, hi = -inf;
+    for (Vertex v : d.vertices) lo = std::min(lo, ribbon.arc_length(v)), hi = std::max(hi, ribbon.arc_length(v));
+    shortest_greedy = std::min(shortest_greedy, hi - lo);
+  }
+  const bool off_ruling = std::any_of(greedy.cuts.begin(), greedy.cuts.end(), [](const PieceCut& c) { return !c.ruling; });
+  INFO("greedy: " << greedy.pieces.size() << " pieces, shortest " << shortest_greedy);
+  CHECK(off_ruling);
+  CHECK(shortest_greedy < 4);
+  const Layout layout = unfold(ribbon, uo);
+  CHECK(layout.pieces.size() == greedy.pieces.size());
+  for (const FlatPiece& p : layout.pieces) CHECK(piece_length(ribbon, p) >= 4 - 1e-9);
+  check_placed(ribbon, layout, uo);
+}

@@ -625,35 +625,57 @@ std::vector<int> dual_bfs(const Mesh& m, Face from, std::vector<Face>& pred) {
 }
 
 // Per spine edge index t (between spine[t - 1] and spine[t]) whether it is a ruling and its
-// place along the zipper (the larger arc length of its ends).
+// place along the zipper on each side: the arc length of its end on the left and on the right
+// side (NaN where that end is on the open boundary). Index 0 and spine.size() are the ribbon's
+// ends: 0 and the zipper's length on both sides.
 struct SpineEdges {
   std::vector<char> ruling;
-  std::vector<double> arc;
+  std::vector<std::array<double, 2>> arc; // left, right
+  /// The zipper a run from edge t1 to edge t2 > t1 carries on its longer side: the largest
+  /// advance of the two sides (a run along a cap's fill advances on one side only).
+  double run(int t1, int t2) const {
+    const auto& a = arc[std::size_t(t1)];
+    const auto& b = arc[std::size_t(t2)];
+    bool compared = false;
+    double out = 0;
+    for (int s = 0; s < 2; ++s) {
+      if (std::isnan(a[std::size_t(s)]) || std::isnan(b[std::size_t(s)])) continue;
+      out = std::max(out, b[std::size_t(s)] - a[std::size_t(s)]), compared = true;
+    }
+    if (compared) return out;
+    // No side on both (an edge of a cap's fill against one of the other cap's): their places.
+    auto place = [](const std::array<double, 2>& x) { return std::isnan(x[0]) ? x[1] : std::isnan(x[1]) ? x[0] : std::max(x[0], x[1]); };
+    return std::max(0.0, place(b) - place(a));
+  }
 };
 
 SpineEdges spine_edges(const Ribbon& ribbon, const std::vector<Face>& spine) {
   const Mesh& m = ribbon.mesh();
-  SpineEdges se{std::vector<char>(spine.size() + 1, 0), std::vector<double>(spine.size() + 1, 0)};
+  const double nan = std::numeric_limits<double>::quiet_NaN(), total = zipper_length(ribbon);
+  SpineEdges se{std::vector<char>(spine.size() + 1, 0), std::vector<std::array<double, 2>>(spine.size() + 1, {nan, nan})};
+  se.arc.front() = {0.0, 0.0};
+  se.arc.back() = {total, total};
   for (std::size_t t = 1; t < spine.size(); ++t) {
     for (Halfedge h : CGAL::halfedges_around_face(m.halfedge(spine[t]), m)) {
       if (m.face(m.opposite(h)) != spine[t - 1]) continue;
       se.ruling[t] = ribbon.is_ruling(m.edge(h));
-      se.arc[t] = std::max(ribbon.arc_length(m.source(h)), ribbon.arc_length(m.target(h)));
+      for (Vertex v : {m.source(h), m.target(h)}) {
+        if (ribbon.side(v) != RibbonSide::open) se.arc[t][ribbon.side(v) == RibbonSide::left ? 0 : 1] = ribbon.arc_length(v);
+      }
     }
   }
   return se;
 }
 
-// The spine cuts of a pass, sorted; false if some cut is off the spine or away from a ruling
-// (then the pieces are not the runs between the cuts).
-bool sorted_spine_cuts(const Growth& g, std::vector<int>& out) {
-  out.clear();
-  for (std::size_t i = 0; i < g.cuts.size(); ++i) {
-    if (g.spine_cuts[i] < 0 || !g.cuts[i].ruling) return false;
-    out.push_back(g.spine_cuts[i]);
+// The spine cuts of a pass, sorted. Cuts off the spine (a fill's branch cut from its piece)
+// are left out: the runs between the spine cuts are what slivers are measured on.
+std::vector<int> sorted_spine_cuts(const Growth& g) {
+  std::vector<int> out;
+  for (int t : g.spine_cuts) {
+    if (t >= 0) out.push_back(t);
   }
   std::sort(out.begin(), out.end());
-  return true;
+  return out;
 }
 
 } // namespace
@@ -749,49 +771,50 @@ Growth grow_pieces(const Ribbon& ribbon, const std::vector<Face>& spine, const U
 namespace {
 
 Growth avoid_slivers(const Ribbon& ribbon, const GrowthPlan& plan, Growth best) {
-  std::vector<int> cuts;
-  if (!sorted_spine_cuts(best, cuts)) return best;
+  std::vector<int> cuts = sorted_spine_cuts(best);
   const SpineEdges se = spine_edges(ribbon, plan.spine);
-  const double sliver = sliver_length(ribbon), total = zipper_length(ribbon);
-  auto place = [&](int i) { return i < 0 ? 0.0 : i >= int(cuts.size()) ? total : se.arc[std::size_t(cuts[std::size_t(i)])]; };
+  const double sliver = sliver_length(ribbon);
+  const int n = int(plan.spine.size());
+  // edge(i): the spine edge of cut i, or the ribbon's ends for i = -1 and i = #cuts
+  auto edge = [&](int i) { return i < 0 ? 0 : i >= int(cuts.size()) ? n : cuts[std::size_t(i)]; };
+  auto length = [&](int piece) { return se.run(edge(piece - 1), edge(piece)); }; // piece i: cut i - 1 to cut i
   auto slivers = [&] {
     int count = 0;
-    for (int i = 0; i <= int(cuts.size()); ++i) count += place(i) - place(i - 1) < sliver;
+    for (int i = 0; i <= int(cuts.size()); ++i) count += length(i) < sliver;
     return count;
   };
-  const int n = int(plan.spine.size());
   std::vector<char> tried(cuts.size() + 1, 0);
   for (int round = 0; round <= int(cuts.size()) && !cuts.empty(); ++round) {
-    int piece = -1; // piece i runs from cut i - 1 to cut i
+    int piece = -1;
     for (int i = 0; i <= int(cuts.size()); ++i) {
-      if (!tried[std::size_t(i)] && place(i) - place(i - 1) < sliver) piece = i;
+      if (!tried[std::size_t(i)] && length(i) < sliver) piece = i;
     }
     if (piece < 0) break;
     tried[std::size_t(piece)] = 1;
     const int before = slivers();
     std::vector<std::vector<int>> options_;
+    // A cut goes to a ruling; one that is not at a ruling (a run with none, as the fill around
+    // a cap's last winding) may go to any spine edge.
+    auto may_cut = [&](int cut, int t) { return se.ruling[std::size_t(t)] || !se.ruling[std::size_t(cut)]; };
+    // Cut `which` moved to spine edge t.
+    auto consider = [&](int which, int t) {
+      std::vector<int> c = cuts;
+      c[std::size_t(which)] = t;
+      options_.push_back(c);
+    };
     if (piece > 0) { // the cut before it, moved back
-      const double want = place(piece) - sliver, floor_ = place(piece - 2) + sliver;
-      for (int t = cuts[std::size_t(piece - 1)]; t > (piece >= 2 ? cuts[std::size_t(piece - 2)] : 0); --t) {
-        if (!se.ruling[std::size_t(t)] || se.arc[std::size_t(t)] > want) continue;
-        if (se.arc[std::size_t(t)] >= floor_) {
-          std::vector<int> c = cuts;
-          c[std::size_t(piece - 1)] = t;
-          options_.push_back(c);
-        }
+      const int cut = edge(piece - 1), next = edge(piece), prev = edge(piece - 2);
+      for (int t = cut; t > prev; --t) {
+        if (!may_cut(cut, t) || se.run(t, next) < sliver) continue;
+        if (se.run(prev, t) >= sliver) consider(piece - 1, t);
         break;
       }
     }
     if (piece < int(cuts.size())) { // the cut after it, moved on
-      const double want = place(piece - 1) + sliver, ceil_ = place(piece + 1) - sliver;
-      const int end = piece + 1 < int(cuts.size()) ? cuts[std::size_t(piece + 1)] : n;
-      for (int t = cuts[std::size_t(piece)]; t < end; ++t) {
-        if (!se.ruling[std::size_t(t)] || se.arc[std::size_t(t)] < want) continue;
-        if (se.arc[std::size_t(t)] <= ceil_) {
-          std::vector<int> c = cuts;
-          c[std::size_t(piece)] = t;
-          options_.push_back(c);
-        }
+      const int cut = edge(piece), prev = edge(piece - 1), next = edge(piece + 1);
+      for (int t = cut; t < next; ++t) {
+        if (!may_cut(cut, t) || se.run(prev, t) < sliver) continue;
+        if (se.run(t, next) >= sliver) consider(piece, t);
         break;
       }
     }
@@ -800,10 +823,10 @@ Growth avoid_slivers(const Ribbon& ribbon, const GrowthPlan& plan, Growth best) 
       forced.forced.assign(std::size_t(n) + 1, 0);
       for (int t : c) forced.forced[std::size_t(t)] = 1;
       Growth g = grow_greedy(ribbon, forced);
-      std::vector<int> gc;
-      if (g.pieces.size() != best.pieces.size() || !sorted_spine_cuts(g, gc)) continue;
+      std::vector<int> regrown = sorted_spine_cuts(g);
+      if (g.pieces.size() != best.pieces.size() || regrown.size() != cuts.size()) continue;
       const std::vector<int> keep = cuts;
-      cuts = gc;
+      cuts = std::move(regrown);
       if (slivers() < before) {
         g.overlap_cuts = best.overlap_cuts, g.bed_cuts = best.bed_cuts; // why the cuts are needed
         best = std::move(g);
