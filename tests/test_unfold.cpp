@@ -156,6 +156,25 @@ void check_placed(const Ribbon& ribbon, const Layout& layout, const UnfoldOption
   }
 }
 
+// The greedy pass alone on a 30 x 2.5 bed (the sliver tests' 31 x 3.5 less their 0.5 margins).
+detail::Growth greedy_on_30_by_2_5(const Ribbon& ribbon) {
+  detail::GrowthPlan plan;
+  plan.spine = detail::ribbon_spine(ribbon);
+  plan.width = 30, plan.height = 2.5;
+  return detail::grow_greedy(ribbon, plan);
+}
+
+// The shortest of a pass's pieces, by the zipper arc lengths it spans.
+double shortest_draft(const Ribbon& ribbon, const detail::Growth& g) {
+  double shortest = inf;
+  for (const detail::PieceDraft& d : g.pieces) {
+    double lo = inf, hi = -inf;
+    for (Vertex v : d.vertices) lo = std::min(lo, ribbon.arc_length(v)), hi = std::max(hi, ribbon.arc_length(v));
+    shortest = std::min(shortest, hi - lo);
+  }
+  return shortest;
+}
+
 } // namespace
 
 TEST_CASE("unfold: the bed test finds rotations at any angle, not only quarter turns", "[unfold]") {
@@ -211,16 +230,8 @@ TEST_CASE("unfold: a piece shorter than two ribbon widths is avoided by moving a
   UnfoldOptions uo;
   uo.margin = 0.5;
   uo.bed_width = 31, uo.bed_height = 3.5;
-  detail::GrowthPlan plan;
-  plan.spine = detail::ribbon_spine(ribbon);
-  plan.width = 30, plan.height = 2.5;
-  const detail::Growth greedy = detail::grow_greedy(ribbon, plan);
-  double shortest_greedy = inf;
-  for (const detail::PieceDraft& d : greedy.pieces) {
-    double lo = inf, hi = -inf;
-    for (Vertex v : d.vertices) lo = std::min(lo, ribbon.arc_length(v)), hi = std::max(hi, ribbon.arc_length(v));
-    shortest_greedy = std::min(shortest_greedy, hi - lo);
-  }
+  const detail::Growth greedy = greedy_on_30_by_2_5(ribbon);
+  const double shortest_greedy = shortest_draft(ribbon, greedy);
   CHECK(shortest_greedy < 4);
   const Layout layout = unfold(ribbon, uo);
   CHECK(layout.pieces.size() == greedy.pieces.size());
@@ -441,16 +452,8 @@ TEST_CASE("unfold: a run without rulings at the ribbon's end is cut where it lea
   UnfoldOptions uo;
   uo.margin = 0.5;
   uo.bed_width = 31, uo.bed_height = 3.5;
-  detail::GrowthPlan plan;
-  plan.spine = detail::ribbon_spine(ribbon);
-  plan.width = 30, plan.height = 2.5;
-  const detail::Growth greedy = detail::grow_greedy(ribbon, plan);
-  double shortest_greedy = inf;
-  for (const detail::PieceDraft& d : greedy.pieces) {
-    double lo = inf, hi = -inf;
-    for (Vertex v : d.vertices) lo = std::min(lo, ribbon.arc_length(v)), hi = std::max(hi, ribbon.arc_length(v));
-    shortest_greedy = std::min(shortest_greedy, hi - lo);
-  }
+  const detail::Growth greedy = greedy_on_30_by_2_5(ribbon);
+  const double shortest_greedy = shortest_draft(ribbon, greedy);
   const bool off_ruling = std::any_of(greedy.cuts.begin(), greedy.cuts.end(), [](const PieceCut& c) { return !c.ruling; });
   INFO("greedy: " << greedy.pieces.size() << " pieces, shortest " << shortest_greedy);
   CHECK(off_ruling);
