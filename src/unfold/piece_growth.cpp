@@ -16,6 +16,7 @@
 #include <unordered_map>
 
 #include <CGAL/convex_hull_2.h>
+#include <Eigen/Geometry>
 
 #include "zipit/mesh/error.hpp"
 #include "zipit/ribbon/detail/disk_mesh.hpp"
@@ -770,69 +771,113 @@ Growth grow_pieces(const Ribbon& ribbon, const std::vector<Face>& spine, const U
 
 namespace {
 
+// Per piece of a pass whether the plan's sliver check would flag it (less than `sliver`, two
+// widths, of zipper on its longer side, or thinner than half a width by 2 area / perimeter), and
+// the run between spine cuts it lies on (-1 for a piece off the spine).
+struct PieceShapes {
+  std::vector<char> sliver;
+  std::vector<int> run;
+  int slivers() const { return int(std::count(sliver.begin(), sliver.end(), char(1))); }
+};
+
+PieceShapes piece_shapes(const Ribbon& ribbon, const Growth& g, const std::vector<int>& spine_at,
+                         const std::vector<int>& cuts, double sliver) {
+  const Mesh& m = ribbon.mesh();
+  std::vector<int> owner(m.number_of_faces(), -1);
+  for (std::size_t i = 0; i < g.pieces.size(); ++i) {
+    for (Face f : g.pieces[i].faces) owner[f.idx()] = int(i);
+  }
+  PieceShapes out;
+  for (std::size_t i = 0; i < g.pieces.size(); ++i) {
+    double area = 0, perimeter = 0;
+    std::array<double, 2> zipper{0, 0};
+    int first = std::numeric_limits<int>::max();
+    for (Face f : g.pieces[i].faces) {
+      if (spine_at[f.idx()] >= 0) first = std::min(first, spine_at[f.idx()]);
+      const auto c = ribbon.corners(f);
+      area += 0.5 * (ribbon.position(c[1]) - ribbon.position(c[0])).cross(ribbon.position(c[2]) - ribbon.position(c[0])).norm();
+      for (Halfedge h : CGAL::halfedges_around_face(m.halfedge(f), m)) {
+        const bool border = m.is_border(m.opposite(h));
+        if (!border && owner[m.face(m.opposite(h)).idx()] == int(i)) continue; // inside the piece
+        const Vertex a = m.source(h), b = m.target(h);
+        const double length = (ribbon.position(a) - ribbon.position(b)).norm();
+        perimeter += length;
+        if (border && zipper_edge(ribbon, a, b)) zipper[ribbon.side(a) == RibbonSide::left ? 0 : 1] += length;
+      }
+    }
+    const double thickness = perimeter > 0 ? 2 * area / perimeter : 0;
+    out.sliver.push_back(std::max(zipper[0], zipper[1]) < sliver || thickness < sliver / 4);
+    out.run.push_back(first == std::numeric_limits<int>::max()
+                          ? -1
+                          : int(std::upper_bound(cuts.begin(), cuts.end(), first) - cuts.begin()));
+  }
+  return out;
+}
+
 Growth avoid_slivers(const Ribbon& ribbon, const GrowthPlan& plan, Growth best) {
-  std::vector<int> cuts = sorted_spine_cuts(best);
   const SpineEdges se = spine_edges(ribbon, plan.spine);
   const double sliver = sliver_length(ribbon);
   const int n = int(plan.spine.size());
+  std::vector<int> spine_at(ribbon.mesh().number_of_faces(), -1);
+  for (int t = 0; t < n; ++t) spine_at[plan.spine[std::size_t(t)].idx()] = t;
+  std::vector<int> cuts = sorted_spine_cuts(best);
+  PieceShapes shapes = piece_shapes(ribbon, best, spine_at, cuts, sliver);
   // edge(i): the spine edge of cut i, or the ribbon's ends for i = -1 and i = #cuts
   auto edge = [&](int i) { return i < 0 ? 0 : i >= int(cuts.size()) ? n : cuts[std::size_t(i)]; };
-  auto length = [&](int piece) { return se.run(edge(piece - 1), edge(piece)); }; // piece i: cut i - 1 to cut i
-  auto slivers = [&] {
-    int count = 0;
-    for (int i = 0; i <= int(cuts.size()); ++i) count += length(i) < sliver;
-    return count;
-  };
+  // A cut goes to a ruling; one that is not at a ruling (a run with none, as the fill around
+  // a cap's last winding) may go to any spine edge.
+  auto may_cut = [&](int cut, int t) { return se.ruling[std::size_t(t)] || !se.ruling[std::size_t(cut)]; };
   std::vector<char> tried(cuts.size() + 1, 0);
   for (int round = 0; round <= int(cuts.size()) && !cuts.empty(); ++round) {
-    int piece = -1;
-    for (int i = 0; i <= int(cuts.size()); ++i) {
-      if (!tried[std::size_t(i)] && length(i) < sliver) piece = i;
+    int run = -1; // piece i of the spine runs from cut i - 1 to cut i
+    for (std::size_t i = 0; i < shapes.sliver.size(); ++i) {
+      if (shapes.sliver[i] && shapes.run[i] >= 0 && !tried[std::size_t(shapes.run[i])]) run = shapes.run[i];
     }
-    if (piece < 0) break;
-    tried[std::size_t(piece)] = 1;
-    const int before = slivers();
-    std::vector<std::vector<int>> options_;
-    // A cut goes to a ruling; one that is not at a ruling (a run with none, as the fill around
-    // a cap's last winding) may go to any spine edge.
-    auto may_cut = [&](int cut, int t) { return se.ruling[std::size_t(t)] || !se.ruling[std::size_t(cut)]; };
-    // Cut `which` moved to spine edge t.
+    if (run < 0) break;
+    tried[std::size_t(run)] = 1;
+    // The cut before the run moved back, or the one after it moved on, to the nearest edge that
+    // gives the run `want` of zipper, leaving its neighbour two widths: too short a run gets two
+    // widths, a thin one (already long enough) one and two more to reach where it is wider.
+    std::vector<std::vector<int>> options;
     auto consider = [&](int which, int t) {
       std::vector<int> c = cuts;
       c[std::size_t(which)] = t;
-      options_.push_back(c);
+      if (std::find(options.begin(), options.end(), c) == options.end()) options.push_back(c);
     };
-    if (piece > 0) { // the cut before it, moved back
-      const int cut = edge(piece - 1), next = edge(piece), prev = edge(piece - 2);
-      for (int t = cut; t > prev; --t) {
-        if (!may_cut(cut, t) || se.run(t, next) < sliver) continue;
-        if (se.run(prev, t) >= sliver) consider(piece - 1, t);
-        break;
+    const double now = se.run(edge(run - 1), edge(run));
+    for (double want : {sliver, now + 0.5 * sliver, now + sliver}) {
+      if (want <= now) continue;
+      if (run > 0) {
+        const int cut = edge(run - 1), next = edge(run), prev = edge(run - 2);
+        for (int t = cut - 1; t > prev; --t) {
+          if (!may_cut(cut, t) || se.run(t, next) < want) continue;
+          if (se.run(prev, t) >= sliver) consider(run - 1, t);
+          break;
+        }
+      }
+      if (run < int(cuts.size())) {
+        const int cut = edge(run), prev = edge(run - 1), next = edge(run + 1);
+        for (int t = cut + 1; t < next; ++t) {
+          if (!may_cut(cut, t) || se.run(prev, t) < want) continue;
+          if (se.run(t, next) >= sliver) consider(run, t);
+          break;
+        }
       }
     }
-    if (piece < int(cuts.size())) { // the cut after it, moved on
-      const int cut = edge(piece), prev = edge(piece - 1), next = edge(piece + 1);
-      for (int t = cut; t < next; ++t) {
-        if (!may_cut(cut, t) || se.run(prev, t) < sliver) continue;
-        if (se.run(t, next) >= sliver) consider(piece, t);
-        break;
-      }
-    }
-    for (const std::vector<int>& c : options_) {
+    for (const std::vector<int>& c : options) {
       GrowthPlan forced = plan;
       forced.forced.assign(std::size_t(n) + 1, 0);
       for (int t : c) forced.forced[std::size_t(t)] = 1;
       Growth g = grow_greedy(ribbon, forced);
       std::vector<int> regrown = sorted_spine_cuts(g);
       if (g.pieces.size() != best.pieces.size() || regrown.size() != cuts.size()) continue;
-      const std::vector<int> keep = cuts;
+      PieceShapes s = piece_shapes(ribbon, g, spine_at, regrown, sliver);
+      if (s.slivers() >= shapes.slivers()) continue;
+      g.overlap_cuts = best.overlap_cuts, g.bed_cuts = best.bed_cuts; // why the cuts are needed
+      best = std::move(g);
       cuts = std::move(regrown);
-      if (slivers() < before) {
-        g.overlap_cuts = best.overlap_cuts, g.bed_cuts = best.bed_cuts; // why the cuts are needed
-        best = std::move(g);
-        break;
-      }
-      cuts = keep;
+      shapes = std::move(s);
+      break;
     }
   }
   return best;
