@@ -122,6 +122,12 @@ if(ZIPIT_WITH_CHOLMOD)
     target_compile_definitions(zipit_param PRIVATE ZIPIT_HAVE_CHOLMOD)
     target_include_directories(zipit_param PRIVATE ${ZIPIT_CHOLMOD_INCLUDE_DIR})
     target_link_libraries(zipit_param PRIVATE ${ZIPIT_CHOLMOD_LIBRARY} ${CMAKE_DL_LIBS})
+    # SuiteSparse_config, whose allocator zipit points at huge pages (suitesparse_lock.cpp).
+    find_library(ZIPIT_SUITESPARSECONFIG_LIBRARY suitesparseconfig)
+    if(ZIPIT_SUITESPARSECONFIG_LIBRARY)
+      target_compile_definitions(zipit_param PRIVATE ZIPIT_HAVE_SUITESPARSE_CONFIG)
+      target_link_libraries(zipit_param PRIVATE ${ZIPIT_SUITESPARSECONFIG_LIBRARY})
+    endif()
     # UMFPACK (same SuiteSparse package) for the start's unsymmetric mean value systems.
     find_library(ZIPIT_UMFPACK_LIBRARY umfpack)
     if(ZIPIT_UMFPACK_LIBRARY)
