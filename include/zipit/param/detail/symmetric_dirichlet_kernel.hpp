@@ -39,21 +39,26 @@ inline double weighted_symmetric_dirichlet(const Eigen::Matrix2d& J, double weig
   return weight * J.squaredNorm() * (1.0 + 1.0 / (det * det));
 }
 
-/// J = U diag(s1, s2) V^T with U, V rotations, s1 >= |s2| (s2 < 0 when det J < 0).
+/// J = U diag(s1, s2) V^T with U, V rotations, s1 >= |s2| (s2 < 0 when det J < 0), kept as
+/// the two matrices the derivatives need, without angles: J = q R + r M with R = U V^T (a
+/// rotation) and M = U diag(1, -1) V^T (a reflection), q = (s1 + s2) / 2, r = (s1 - s2) / 2.
+/// (An earlier form took U and V from atan2, hypot, sin and cos: a third of the kernel's time.)
 struct Svd2 {
-  Eigen::Matrix2d U, V;
+  Eigen::Matrix2d R, M;
   double s1, s2;
 };
 
 inline Svd2 svd2(const Eigen::Matrix2d& J) {
   const double e = 0.5 * (J(0, 0) + J(1, 1)), f = 0.5 * (J(0, 0) - J(1, 1));
   const double g = 0.5 * (J(1, 0) + J(0, 1)), h = 0.5 * (J(1, 0) - J(0, 1));
-  const double q = std::hypot(e, h), r = std::hypot(f, g);
-  const double a1 = std::atan2(g, f), a2 = std::atan2(h, e);
-  const double beta = 0.5 * (a2 + a1), gamma = 0.5 * (a2 - a1);
+  const double q = std::sqrt(e * e + h * h), r = std::sqrt(f * f + g * g);
+  // R's angle is atan2(h, e) and M = diag(1, -1) R(-atan2(g, f)); at r = 0 (J conformal) any
+  // reflection does.
+  const double c2 = q > 0 ? e / q : 1, s2 = q > 0 ? h / q : 0;
+  const double c1 = r > 0 ? f / r : 1, s1 = r > 0 ? g / r : 0;
   Svd2 s;
-  s.U = Eigen::Rotation2Dd(beta).toRotationMatrix();
-  s.V = Eigen::Rotation2Dd(-gamma).toRotationMatrix();
+  s.R << c2, -s2, s2, c2;
+  s.M << c1, s1, s1, -c1;
   s.s1 = q + r;
   s.s2 = q - r;
   return s;
@@ -95,18 +100,21 @@ inline void symmetric_dirichlet_derivatives(const Eigen::Matrix2d& J, bool proje
   const double s1 = s.s1, s2 = s.s2;
   const double p1 = 2 * s1 - 2 / (s1 * s1 * s1), p2 = 2 * s2 - 2 / (s2 * s2 * s2);
   auto vec = [](const Eigen::Matrix2d& M) { return Eigen::Vector4d(M(0, 0), M(0, 1), M(1, 0), M(1, 1)); };
-  const Eigen::Matrix2d G = s.U * Eigen::Vector2d(p1, p2).asDiagonal() * s.V.transpose();
+  // U diag(a, b) V^T = (a + b) / 2 R + (a - b) / 2 M.
+  const Eigen::Matrix2d G = 0.5 * (p1 + p2) * s.R + 0.5 * (p1 - p2) * s.M;
   grad = vec(G);
 
-  Eigen::Matrix2d d1, d2, twist, flip;
-  d1 << 1, 0, 0, 0;
-  d2 << 0, 0, 0, 1;
+  // The four modes U X V^T for X = diag(1, 0), diag(0, 1), the twist [0 -1; 1 0] (which commutes
+  // with rotations: U X V^T = X R) and the flip [0 1; 1 0] (U X V^T = X diag(1, -1) M).
+  Eigen::Matrix2d twist, flip;
   twist << 0, -1, 1, 0;
   flip << 0, 1, 1, 0;
+  const Eigen::Matrix2d unflip = Eigen::Vector2d(1, -1).asDiagonal() * s.M;
   const double r = 1 / std::sqrt(2.0);
-  const Eigen::Vector4d q[4] = {vec(s.U * d1 * s.V.transpose()), vec(s.U * d2 * s.V.transpose()),
-                                r * vec(s.U * twist * s.V.transpose()), r * vec(s.U * flip * s.V.transpose())};
-  double lambda[4] = {2 + 6 / std::pow(s1, 4), 2 + 6 / std::pow(s2, 4),
+  const Eigen::Vector4d q[4] = {vec(0.5 * (s.R + s.M)), vec(0.5 * (s.R - s.M)), r * vec(twist * s.R),
+                                r * vec(flip * unflip)};
+  const double s1_2 = s1 * s1, s2_2 = s2 * s2;
+  double lambda[4] = {2 + 6 / (s1_2 * s1_2), 2 + 6 / (s2_2 * s2_2),
                       // rotation mode: (p1 + p2) / (s1 + s2), may be negative
                       2 - 2 * (1 / (s1 * s1 * s1) + 1 / (s2 * s2 * s2)) / (s1 + s2),
                       // shear mode: (p1 - p2) / (s1 - s2) in closed form, finite at s1 = s2
@@ -133,9 +141,11 @@ inline void slim_proxy_derivatives(const Eigen::Matrix2d& J, Eigen::Vector4d& gr
     const double sk = k == 0 ? s.s1 : s.s2;
     wi[k] = std::sqrt((sk + 1) * (sk * sk + 1) / (sk * sk * sk));
   }
-  const Eigen::Matrix2d W = s.U * wi.asDiagonal() * s.U.transpose();
-  const Eigen::Matrix2d WtW = W.transpose() * W;
-  const Eigen::Matrix2d R = s.U * s.V.transpose();
+  // W^T W = U diag(w_i^2) U^T, and U diag(a, b) U^T = (a + b) / 2 I + (a - b) / 2 U diag(1, -1) U^T
+  // with U diag(1, -1) U^T = M R^T.
+  const double w1 = wi[0] * wi[0], w2 = wi[1] * wi[1];
+  const Eigen::Matrix2d WtW = 0.5 * (w1 + w2) * Eigen::Matrix2d::Identity() + 0.5 * (w1 - w2) * s.M * s.R.transpose();
+  const Eigen::Matrix2d& R = s.R;
   hess.setZero();
   for (int a = 0; a < 2; ++a)
     for (int c = 0; c < 2; ++c)
