@@ -25,6 +25,9 @@ constexpr double stationary_gradient = 1e-14;
 constexpr double cg_tolerance = 1e-2;
 constexpr std::size_t swept_vertices = 500;
 constexpr int sweeps_per_iteration = 5, sweeps_at_start = 3;
+// The start's sweeps over every vertex stop after one that lowers the energy by less than this
+// fraction of it.
+constexpr double start_sweep_gain = 1e-3;
 
 const SymmetricDirichletProblem& checked(const SymmetricDirichletProblem& problem) {
   problem.validate();
@@ -337,8 +340,14 @@ void SymmetricDirichletSolver::sweep_vertices(bool every_vertex) {
     for (std::size_t i = 0; i < count; ++i) order.push_back(score[i].second);
   }
   const int sweeps = every_vertex ? sweeps_at_start : sweeps_per_iteration;
-  for (int sweep = 0; sweep < sweeps; ++sweep)
-    for (std::size_t v : order) vertex_step(v);
+  for (int sweep = 0; sweep < sweeps; ++sweep) {
+    double decrease = 0;
+    for (std::size_t v : order) decrease += vertex_step(v);
+    // Where a sweep over every vertex gains little, the start is locally smooth already and
+    // the global steps do the rest (the bumpy tube: 4e-4 of the energy a sweep, where cow,
+    // homer, camel, bunny00 and the T gain 2e-2 to 0.25 from the first).
+    if (every_vertex && decrease < start_sweep_gain * energy_ * rest.total_area) break;
+  }
 }
 
 SolverStep SymmetricDirichletSolver::accept(const Eigen::VectorXd& dz, const Eigen::VectorXd& dX,

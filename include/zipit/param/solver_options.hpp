@@ -27,7 +27,8 @@ struct SolverOptions {
   /// preconditioned by the projected Hessian's factorization; 0 is plain projected Newton.
   int exact_hessian_iterations = 5;
   /// Newton only: vertex-by-vertex Newton sweeps, over every vertex before the first iteration
-  /// and over the vertices with the largest local gradient after each one.
+  /// (three times, or until a sweep lowers the energy by less than 1e-3 of it) and over the
+  /// vertices with the largest local gradient after each one.
   bool vertex_sweeps = true;
   /// Called after every iteration; may be empty.
   std::function<void(const SolverProgress&)> progress;
