@@ -815,12 +815,13 @@ PieceShapes piece_shapes(const Ribbon& ribbon, const Growth& g, const std::vecto
 }
 
 Growth avoid_slivers(const Ribbon& ribbon, const GrowthPlan& plan, Growth best) {
+  std::vector<int> cuts = sorted_spine_cuts(best);
+  if (cuts.empty()) return best; // no cut on the spine to move
   const SpineEdges se = spine_edges(ribbon, plan.spine);
   const double sliver = sliver_length(ribbon);
   const int n = int(plan.spine.size());
   std::vector<int> spine_at(ribbon.mesh().number_of_faces(), -1);
   for (int t = 0; t < n; ++t) spine_at[plan.spine[std::size_t(t)].idx()] = t;
-  std::vector<int> cuts = sorted_spine_cuts(best);
   PieceShapes shapes = piece_shapes(ribbon, best, spine_at, cuts, sliver);
   // edge(i): the spine edge of cut i, or the ribbon's ends for i = -1 and i = #cuts
   auto edge = [&](int i) { return i < 0 ? 0 : i >= int(cuts.size()) ? n : cuts[std::size_t(i)]; };
@@ -828,7 +829,7 @@ Growth avoid_slivers(const Ribbon& ribbon, const GrowthPlan& plan, Growth best) 
   // a cap's last winding) may go to any spine edge.
   auto may_cut = [&](int cut, int t) { return se.ruling[std::size_t(t)] || !se.ruling[std::size_t(cut)]; };
   std::vector<char> tried(cuts.size() + 1, 0);
-  for (int round = 0; round <= int(cuts.size()) && !cuts.empty(); ++round) {
+  for (int round = 0; round <= int(cuts.size()); ++round) {
     int run = -1; // piece i of the spine runs from cut i - 1 to cut i
     for (std::size_t i = 0; i < shapes.sliver.size(); ++i) {
       if (shapes.sliver[i] && shapes.run[i] >= 0 && !tried[std::size_t(shapes.run[i])]) run = shapes.run[i];
