@@ -13,6 +13,7 @@ add_executable(zipit_tests
   test_segmentation_view.cpp
   test_decomposition.cpp
   test_auto_decompose.cpp
+  test_open_loops.cpp
   test_edge_cuts.cpp
   test_cli.cpp
   test_parameterization.cpp

@@ -261,3 +261,44 @@ TEST_CASE("preview: preview_input colours each ribbon face by where along the zi
   CHECK(in.title.empty());
   CHECK(preview_of(in).find("<g id=\"ribbon\"") != std::string::npos);
 }
+
+TEST_CASE("preview: a hole the eye sees is a white disk, one behind the ribbon only dashed", "[preview]") {
+  // A square facing the eye with a small hole rim drawn on it (in front: seen) and the same rim
+  // behind it (hidden by the square).
+  const Vector3d eye = default_eye();
+  const Vector3d s = Vector3d::UnitZ().cross(eye).normalized(), t = eye.cross(s);
+  PreviewInput in;
+  in.V.resize(4, 3);
+  in.V.row(0) = (-10 * s - 10 * t).transpose();
+  in.V.row(1) = (10 * s - 10 * t).transpose();
+  in.V.row(2) = (10 * s + 10 * t).transpose();
+  in.V.row(3) = (-10 * s + 10 * t).transpose();
+  in.F.resize(2, 3);
+  in.F << 0, 1, 2, 0, 2, 3;
+  in.face_param = Eigen::VectorXd::Constant(2, 0.5);
+  for (const double offset : {1.0, -5.0}) { // towards the eye, then behind the square
+    in.holes.emplace_back();
+    for (int i = 0; i < 12; ++i) {
+      const double a = 2 * 3.14159265358979 * i / 12;
+      in.holes.back().push_back(offset * eye + 2 * std::cos(a) * s + 2 * std::sin(a) * t);
+    }
+  }
+  const auto count_of = [](const std::string& text, const std::string& what) {
+    int n = 0;
+    for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    return n;
+  };
+  const std::string svg = preview_of(in);
+  const std::string holes = test::svg_group(svg, "holes");
+  CHECK(count_of(holes, "<polygon") == 2);
+  CHECK(count_of(holes, "fill=\"#ffffff\"") == 1);
+  CHECK(count_of(holes, "stroke-dasharray") == 1);
+  CHECK(holes.find("fill=\"#ffffff\"") < holes.find("stroke-dasharray")); // the first, in front
+  CHECK(svg.find("hole (left open)") != std::string::npos);
+
+  // Without holes, no group and no key entry.
+  in.holes.clear();
+  const std::string plain = preview_of(in);
+  CHECK(plain.find("id=\"holes\"") == std::string::npos);
+  CHECK(plain.find("hole (left open)") == std::string::npos);
+}

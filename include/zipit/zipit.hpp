@@ -22,6 +22,7 @@
 #include "zipit/decompose/edge_cuts.hpp"
 #include "zipit/decompose/shape_extremities.hpp"
 #include "zipit/decompose/surface_decomposition.hpp"
+#include "zipit/decompose/open_loops.hpp"
 #include "zipit/param/constraints.hpp"
 #include "zipit/param/sparse_cholesky.hpp"
 #include "zipit/param/symmetric_dirichlet.hpp"

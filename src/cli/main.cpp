@@ -239,6 +239,8 @@ int run_param(const std::string& mesh_path, int k, const std::string& labels_pat
               {"decomposition", zipit::cli::decomposition_report(d, order)},
               {"param", zipit::cli::param_report(param)}};
   report["decomposition"]["cuts"] = cuts_report(surface.surface.cuts);
+  report["decomposition"]["holes"] =
+      zipit::cli::holes_report(zipit::cli::classified_open_loops(mesh, d, surface.surface.cuts));
   report["decomposition"]["notes"] = surface.notes;
   report["input"]["file"] = fs::path(mesh_path).filename().string();
 
@@ -299,6 +301,8 @@ json make_report(const zipit::cli::MakeArgs& a, const zipit::Mesh& mesh, const z
   }
   report["decomposition"] = zipit::cli::decomposition_report(run.decomposition, run.spiral.order);
   report["decomposition"]["cuts"] = cuts_report(run.cuts);
+  report["decomposition"]["holes"] =
+      zipit::cli::holes_report(zipit::cli::classified_open_loops(run.mesh, run.decomposition, run.cuts));
   report["decomposition"]["notes"] = run.decomposition_notes;
   report["param"] = zipit::cli::param_report(run.param);
   report["spiral"] = zipit::cli::spiral_report(run.spiral);
@@ -343,11 +347,37 @@ void write_plan_files(StagedOutputDir& out, const zipit::cli::MakeArgs& a, const
   for (const auto& p : run.spiral.points) curve.push_back(p.position);
   zipit::PreviewInput preview = zipit::preview_input(run.ribbon, curve, run.plan);
   preview.seams = cut_polylines(run.mesh, run.cuts);
+  for (const zipit::cli::ClassifiedLoop& c : zipit::cli::classified_open_loops(run.mesh, run.decomposition, run.cuts)) {
+    if (c.kind == "cut") continue; // drawn as a seam
+    preview.holes.emplace_back();
+    for (const zipit::Point_3& p : c.loop.points) preview.holes.back().emplace_back(p.x(), p.y(), p.z());
+  }
   preview.title = fs::path(a.mesh).filename().string() + ": " + std::to_string(int(std::lround(run.plan.zipper_length / 10)) / 100.0).substr(0, 5) +
                   " m of zipper, " + zipit::cli::count_of(run.layout.pieces.size(), "piece") + " on " +
                   zipit::cli::count_of(run.layout.sheets, "sheet");
   zipit::write_preview_svg(out.file("preview.svg"), preview, preview_options);
   written.insert(written.end(), {"ribbon.obj", "flat.obj", "preview.svg"});
+}
+
+// "holes     6 left open, 14-19 mm across; 1 open end, 80 mm across" (cuts are listed as notes).
+void print_holes(const std::vector<zipit::cli::ClassifiedLoop>& loops) {
+  std::string line;
+  for (const char* kind : {"hole", "open end"}) {
+    int count = 0;
+    double lo = HUGE_VAL, hi = 0;
+    for (const zipit::cli::ClassifiedLoop& c : loops) {
+      if (c.kind != kind) continue;
+      ++count, lo = std::min(lo, c.loop.diameter), hi = std::max(hi, c.loop.diameter);
+    }
+    if (count == 0) continue;
+    const std::string across = std::lround(lo) == std::lround(hi)
+                                   ? std::to_string(std::lround(hi))
+                                   : std::to_string(std::lround(lo)) + "-" + std::to_string(std::lround(hi));
+    line += (line.empty() ? "" : "; ") +
+            (std::string(kind) == "hole" ? std::to_string(count) + " left open" : zipit::cli::count_of(count, "open end")) +
+            ", " + across + " mm across";
+  }
+  if (!line.empty()) std::cout << "  holes     " << line << " (report.json's decomposition.holes)\n";
 }
 
 void print_make_summary(const zipit::cli::MakeArgs& a, const zipit::PipelineResult& run, bool whole_run,
@@ -357,6 +387,7 @@ void print_make_summary(const zipit::cli::MakeArgs& a, const zipit::PipelineResu
   if (!run.simplified.note.empty()) std::cout << "  note      " << run.simplified.note << "\n";
   for (const std::string& note : run.decomposition_notes) std::cout << "  note      " << note << "\n";
   for (const std::string& note : run.spiral_notes) std::cout << "  note      " << note << "\n";
+  print_holes(zipit::cli::classified_open_loops(run.mesh, run.decomposition, run.cuts));
   std::cout << "  zipper    " << run.spiral.length / 1000 << " m";
   if (whole_run) {
     std::cout << ", " << zipit::cli::count_of(run.plan.markers, "marker") << " every " << run.plan.marker_spacing << " mm\n"

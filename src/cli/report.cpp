@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <array>
 #include <cstdint>
+#include <set>
 
+#include "zipit/decompose/open_loops.hpp"
 #include "zipit/mesh/topology.hpp"
 #include "zipit/plan/label_layout.hpp"
 #include "zipit/plan/zipper_metrics.hpp"
@@ -36,6 +39,37 @@ json decomposition_report(const Decomposition& d, const std::vector<int>& order)
               {"order", order},
               {"faces_per_cylinder", faces},
               {"removed_faces", removed}};
+}
+
+std::vector<ClassifiedLoop> classified_open_loops(const Mesh& mesh, const Decomposition& d,
+                                                const std::vector<EdgeCut>& cuts) {
+  // A boundary loop along a cut is told apart by position: the cut's copies share its points.
+  std::set<std::array<double, 3>> on_cut;
+  for (const EdgeCut& c : cuts) {
+    for (Vertex v : c.vertices) on_cut.insert({mesh.point(v).x(), mesh.point(v).y(), mesh.point(v).z()});
+  }
+  std::vector<ClassifiedLoop> out;
+  for (OpenLoopSummary& s : open_loops(mesh, d)) {
+    const bool cut = !s.punched && std::all_of(s.points.begin(), s.points.end(), [&](const Point_3& p) {
+      return on_cut.count({p.x(), p.y(), p.z()}) > 0;
+    });
+    out.push_back({std::move(s), s.punched ? "hole" : cut ? "cut" : "open end"});
+  }
+  return out;
+}
+
+json holes_report(const std::vector<ClassifiedLoop>& loops) {
+  json out = json::array();
+  for (const ClassifiedLoop& c : loops) {
+    const OpenLoopSummary& s = c.loop;
+    out.push_back({{"cylinder", s.cylinder},
+                   {"kind", c.kind},
+                   {"centre_mm", {s.centre.x(), s.centre.y(), s.centre.z()}},
+                   {"diameter_mm", s.diameter},
+                   {"perimeter_mm", s.perimeter},
+                   {"removed_faces", s.removed_faces}});
+  }
+  return out;
 }
 
 json param_report(const Parameterization& p) {

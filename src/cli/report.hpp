@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "zipit/decompose/decomposition.hpp"
+#include "zipit/decompose/open_loops.hpp"
 #include "zipit/mesh/mesh.hpp"
 #include "zipit/param/parameterization.hpp"
 #include "zipit/pipeline/pipeline.hpp"
@@ -24,6 +25,19 @@ void add_intake_report(nlohmann::json& input, const std::vector<std::string>& re
 /// "decomposition": cylinders, interfaces, junctions (counts), order (the cylinder traversal),
 /// faces per cylinder and removed faces.
 nlohmann::json decomposition_report(const Decomposition& decomposition, const std::vector<int>& order);
+
+/// A cylinder's open loop and what it is: "hole" (punched, faces removed), "cut" (along one of
+/// the edge cuts, closed by a second zipper or tape) or "open end" (a boundary of the input).
+struct ClassifiedLoop {
+  OpenLoopSummary loop;
+  std::string kind;
+};
+std::vector<ClassifiedLoop> classified_open_loops(const Mesh& mesh, const Decomposition& decomposition,
+                                                const std::vector<EdgeCut>& cuts);
+
+/// "decomposition.holes": per open loop its cylinder, kind, centre_mm, diameter_mm, perimeter_mm
+/// and removed_faces. Lengths in the mesh's units (mm in make).
+nlohmann::json holes_report(const std::vector<ClassifiedLoop>& loops);
 
 /// "param": solver, linear_solver, iterations, converged, seconds (elimination + init + solve)
 /// and each part, energy, initial_energy, energy_history (normalized, 4 for an isometry), flipped,

@@ -140,6 +140,11 @@ void check_input(const PreviewInput& in) {
       if (!p.allFinite()) throw Error("preview: seam " + std::to_string(s + 1) + " has a point that is not finite");
     }
   }
+  for (std::size_t s = 0; s < in.holes.size(); ++s) {
+    for (const auto& p : in.holes[s]) {
+      if (!p.allFinite()) throw Error("preview: hole " + std::to_string(s + 1) + " has a point that is not finite");
+    }
+  }
   for (std::size_t i = 0; i < in.curve.size(); ++i) {
     if (!in.curve[i].allFinite()) throw Error("preview: curve point " + std::to_string(i) + " is not finite");
   }
@@ -150,6 +155,45 @@ void check_input(const PreviewInput& in) {
       throw Error("preview: sheet " + std::to_string(s + 1) + ": " + e.what());
     }
   }
+}
+
+// Whether a ribbon triangle covers `p` from the eye: some triangle around p's picture lies nearer
+// than p by more than `slack` (the ribbon at the rim itself is level with it).
+bool hidden_by_ribbon(const PreviewInput& in, const Camera& cam, const Vector3d& p, double slack) {
+  const double px = p.dot(cam.right), py = p.dot(cam.up), depth = p.dot(cam.forward);
+  for (Eigen::Index f = 0; f < face_count(in); ++f) {
+    Vector3d c[3];
+    for (int k = 0; k < 3; ++k) c[k] = in.V.row(in.F(f, k)).transpose();
+    const double ax = c[0].dot(cam.right) - px, ay = c[0].dot(cam.up) - py;
+    const double bx = c[1].dot(cam.right) - px, by = c[1].dot(cam.up) - py;
+    const double cx = c[2].dot(cam.right) - px, cy = c[2].dot(cam.up) - py;
+    const double wa = bx * cy - by * cx, wb = cx * ay - cy * ax, wc = ax * by - ay * bx, sum = wa + wb + wc;
+    if (sum == 0 || (wa < 0 || wb < 0 || wc < 0) != (sum < 0) || (wa > 0 || wb > 0 || wc > 0) != (sum > 0)) continue;
+    const double d = (wa * c[0] + wb * c[1] + wc * c[2]).dot(cam.forward) / sum;
+    if (d < depth - slack) return true;
+  }
+  return false;
+}
+
+// The holes' rims: a hole the eye sees is a white disk with a dark outline, one behind the ribbon
+// only a dashed outline, so an opening on the far side does not read as one on the near side.
+void draw_holes(std::ostream& out, const PreviewInput& in, const Camera& cam, const PreviewOptions& o) {
+  if (in.holes.empty()) return;
+  double extent = 0;
+  for (Eigen::Index r = 0; r < in.V.rows(); ++r) extent = std::max(extent, (in.V.row(r) - in.V.row(0)).norm());
+  out << "<g id=\"holes\" stroke=\"" << hex(curve_color) << "\" stroke-width=\"" << num(o.curve_px)
+      << "\" stroke-linejoin=\"round\">\n";
+  for (const auto& hole : in.holes) {
+    if (hole.empty()) continue;
+    Vector3d centre = Vector3d::Zero();
+    for (const Vector3d& p : hole) centre += p;
+    centre /= double(hole.size());
+    const bool hidden = hidden_by_ribbon(in, cam, centre, 0.02 * extent);
+    out << "<polygon " << (hidden ? "fill=\"none\" stroke-dasharray=\"3 2\"" : "fill=\"#ffffff\"") << " points=\"";
+    for (std::size_t i = 0; i < hole.size(); ++i) out << (i ? " " : "") << num(cam.sx(hole[i])) << "," << num(cam.sy(hole[i]));
+    out << "\"/>\n";
+  }
+  out << "</g>\n";
 }
 
 // The ribbon, back to front, and the curve on top, inside the box (x, y, w, h).
@@ -163,6 +207,7 @@ void draw_ribbon(std::ostream& out, const PreviewInput& in, const PreviewOptions
   }
   points.insert(points.end(), in.curve.begin(), in.curve.end());
   for (const auto& seam : in.seams) points.insert(points.end(), seam.begin(), seam.end());
+  for (const auto& hole : in.holes) points.insert(points.end(), hole.begin(), hole.end());
   fit(cam, points, x, y, w, h);
 
   // Light from the upper left, behind the eye; |n . light| lights both sides of the ribbon.
@@ -218,10 +263,11 @@ void draw_ribbon(std::ostream& out, const PreviewInput& in, const PreviewOptions
     }
     out << "</g>\n";
   }
+  draw_holes(out, in, cam, o);
 }
 
-// The colour key under the 3D view: "zipper start [ramp] end".
-void draw_key(std::ostream& out, double cx, double y) {
+// The colour key under the 3D view: "zipper start [ramp] end", and "o hole" when there are holes.
+void draw_key(std::ostream& out, double cx, double y, bool holes) {
   constexpr int steps = 24;
   constexpr double bar_w = 240, bar_h = 12;
   const double x0 = cx - bar_w / 2;
@@ -232,7 +278,14 @@ void draw_key(std::ostream& out, double cx, double y) {
         << hex(ramp((i + 0.5) / steps)) << "\"/>\n";
   }
   out << "<text x=\"" << num(x0 - 8) << "\" y=\"" << num(y + bar_h - 1) << "\" text-anchor=\"end\">zipper start</text>\n"
-      << "<text x=\"" << num(x0 + bar_w + 8) << "\" y=\"" << num(y + bar_h - 1) << "\">end</text>\n</g>\n";
+      << "<text x=\"" << num(x0 + bar_w + 8) << "\" y=\"" << num(y + bar_h - 1) << "\">end</text>\n";
+  if (holes) {
+    const double hx = x0 + bar_w + 60;
+    out << "<circle cx=\"" << num(hx) << "\" cy=\"" << num(y + bar_h / 2) << "\" r=\"5\" fill=\"#ffffff\" stroke=\""
+        << hex(curve_color) << "\" stroke-width=\"1.5\"/>\n<text x=\"" << num(hx + 9) << "\" y=\"" << num(y + bar_h - 1)
+        << "\">hole (left open)</text>\n";
+  }
+  out << "</g>\n";
 }
 
 // The sheets in a grid of equal cells (the largest sheet's size), with the column count that
@@ -332,7 +385,7 @@ void write_preview_svg(std::ostream& out, const PreviewInput& in, const PreviewO
       << "<text x=\"" << num(width / 2) << "\" y=\"" << num(title_row_px - 12) << "\" text-anchor=\"middle\" font-size=\""
       << num(title_px) << "\">" << xml_escape(in.title.empty() ? "zipit preview" : in.title) << "</text>\n";
   if (has_3d) draw_ribbon(out, in, o, 0, panels_y, split, o.height_px);
-  if (has_key) draw_key(out, split / 2, panels_y + o.height_px + 8);
+  if (has_key) draw_key(out, split / 2, panels_y + o.height_px + 8, !in.holes.empty());
   if (has_plan) draw_sheets(out, in.sheets, split, panels_y, width - split, o.height_px);
   if (has_3d && has_plan) {
     out << "<line x1=\"" << num(split) << "\" y1=\"" << num(panels_y + margin_px) << "\" x2=\"" << num(split)

@@ -26,6 +26,10 @@ struct PreviewInput {
   /// Closed curves (mm) where the surface was cut open along edges (handle cuts): seams closed
   /// by a second zipper or tape, drawn dashed in red over the ribbon, seen through it.
   std::vector<std::vector<Eigen::Vector3d>> seams;
+  /// Closed curves (mm): the rims of the holes the zipped shape keeps open (where a cylinder's
+  /// spiral turns). One the eye sees is drawn as a white disk with a dark outline, one behind the
+  /// ribbon as a dashed outline; the colour key then shows "hole (left open)".
+  std::vector<std::vector<Eigen::Vector3d>> holes;
   std::string title;                  ///< caption on top ("" gives "zipit preview")
 };
 
