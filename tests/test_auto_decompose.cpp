@@ -3,6 +3,7 @@
 #include "decomposition_checks.hpp"
 #include "test_support.hpp"
 #include "zipit/decompose/auto_decompose.hpp"
+#include "zipit/decompose/shape_extremities.hpp"
 #include "zipit/mesh/error.hpp"
 #include "zipit/mesh/mesh_io.hpp"
 #include "zipit/mesh/shapes.hpp"
@@ -62,4 +63,30 @@ TEST_CASE("auto_decompose: surfaces with handles are sent to cut_handles or a la
   }
   REQUIRE_THROWS_WITH(auto_decompose(make_capsule(), 0), Contains("k >= 1"));
   REQUIRE_THROWS_WITH(auto_decompose(make_capsule({1, 1, 8}), 40), Contains("too many"));
+}
+
+TEST_CASE("prominent_peaks: the peaks of a capsule's distance from its middle are its two caps", "[auto_decompose]") {
+  const Mesh capsule = make_capsule({1.0, 3.0, 32});
+  double lo = HUGE_VAL, hi = -HUGE_VAL;
+  for (Vertex v : capsule.vertices()) lo = std::min(lo, capsule.point(v).z()), hi = std::max(hi, capsule.point(v).z());
+  std::vector<double> f;
+  for (Vertex v : capsule.vertices()) f.push_back(std::abs(capsule.point(v).z() - (lo + hi) / 2));
+  const std::vector<Vertex> peaks = prominent_peaks(capsule, f, 0.5);
+  REQUIRE(peaks.size() == 2);
+  CHECK(capsule.point(peaks[0]).z() != Approx(capsule.point(peaks[1]).z()));
+  for (Vertex p : peaks) CHECK(f[p.idx()] == Approx((hi - lo) / 2));
+  CHECK(prominent_peaks(capsule, f, 100).size() == 1); // the highest peak always counts
+}
+
+TEST_CASE("auto_decompose: the cow's six extremities are its tips, four hooves among them", "[auto_decompose][cgal]") {
+  const std::optional<Mesh> cow = test::cgal_test_mesh("cow");
+  if (!cow) return;
+  const AutoDecomposition a = auto_decompose(*cow, 6);
+  REQUIRE(a.extremities.size() == 6);
+  double lo = HUGE_VAL, hi = -HUGE_VAL; // the cow stands on y
+  for (Vertex v : cow->vertices()) lo = std::min(lo, cow->point(v).y()), hi = std::max(hi, cow->point(v).y());
+  int hooves = 0;
+  for (Vertex v : a.extremities) hooves += cow->point(v).y() < lo + 0.05 * (hi - lo);
+  // Plain farthest points gave three hooves and a hole on the flank.
+  CHECK(hooves == 4);
 }

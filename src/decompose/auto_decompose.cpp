@@ -11,6 +11,7 @@
 #include <boost/property_map/property_map.hpp>
 
 #include "zipit/decompose/detail/region_boundary.hpp"
+#include "zipit/decompose/shape_extremities.hpp"
 #include "zipit/mesh/error.hpp"
 #include "zipit/mesh/topology.hpp"
 
@@ -554,8 +555,31 @@ AutoDecomposition auto_decompose(const Mesh& mesh, int k, const AutoDecomposeOpt
   }
   const int picks = k == 1 ? 2 - b : k - b;
   AutoDecomposition result;
+  // Farthest-point sampling among the shape's tips: plain farthest points land mid-flank on a
+  // wide body before every limb has its hole (cow: the back before the fourth hoof), and a limb
+  // without a hole folds the spiral back on itself at its end. The tips are the peaks of the
+  // distance from where sampling starts; only when they run out do plain farthest points follow.
+  std::vector<Vertex> tips;
+  std::vector<char> taken;
+  const double scale = std::sqrt(CGAL::Polygon_mesh_processing::area(mesh));
   for (int j = 0; j < picks; ++j) {
-    const Vertex v = all_sources.empty() ? farthest_from_centroid(mesh) : argmax(geodesics.from(all_sources));
+    Vertex v;
+    if (all_sources.empty()) {
+      v = farthest_from_centroid(mesh);
+    } else {
+      const std::vector<double> d = geodesics.from(all_sources);
+      if (tips.empty() && taken.empty()) {
+        tips = prominent_peaks(mesh, d, options.tip_prominence * scale);
+        taken.assign(tips.size(), 0);
+      }
+      int best = -1;
+      for (int t = 0; t < int(tips.size()); ++t) {
+        if (!taken[std::size_t(t)] && d[tips[std::size_t(t)].idx()] > 0 &&
+            (best < 0 || d[tips[std::size_t(t)].idx()] > d[tips[std::size_t(best)].idx()])) best = t;
+      }
+      if (best >= 0) taken[std::size_t(best)] = 1;
+      v = best >= 0 ? tips[std::size_t(best)] : argmax(d);
+    }
     seeds.push_back({{v}, k == 1 ? 0 : b + j, true});
     all_sources.push_back(v);
     result.extremities.push_back(v);

@@ -32,35 +32,40 @@ struct UnionFind {
   }
 };
 
-// Maxima of `f` over the vertex graph whose persistence is at least `min_persistence`
-// (0-dimensional persistence of the superlevel sets; the highest maximum always counts).
-int prominent_maxima(const Mesh& mesh, const std::vector<double>& f, double min_persistence) {
+} // namespace
+
+std::vector<Vertex> prominent_peaks(const Mesh& mesh, const std::vector<double>& f, double min_persistence) {
+  // 0-dimensional persistence of the superlevel sets: vertices join in decreasing f; where two
+  // hills meet, the lower one dies, with persistence its peak minus f here.
   const std::size_t n = f.size();
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return f[a] > f[b] || (f[a] == f[b] && a < b); });
   UnionFind sets(n);
-  std::vector<double> birth(n, 0);
+  std::vector<std::size_t> peak(n); // per hill's root: the vertex at its top
   std::vector<char> added(n, 0);
-  int prominent = 0;
+  std::vector<std::pair<double, std::size_t>> found; // persistence, peak
   for (std::size_t u : order) {
     added[u] = 1;
-    birth[u] = f[u];
+    peak[u] = u;
     const Vertex vu(static_cast<Mesh::size_type>(u));
     if (mesh.is_isolated(vu)) continue;
     for (Vertex w : CGAL::vertices_around_target(mesh.halfedge(vu), mesh)) {
       if (!added[w.idx()]) continue;
       std::size_t a = sets.find(u), b = sets.find(w.idx());
       if (a == b) continue;
-      if (birth[a] > birth[b]) std::swap(a, b); // a: the younger (lower) hill, which dies here
-      if (birth[a] - f[u] >= min_persistence) ++prominent;
+      if (f[peak[a]] > f[peak[b]] || (f[peak[a]] == f[peak[b]] && peak[a] < peak[b])) std::swap(a, b);
+      // a: the lower hill, which dies here
+      if (f[peak[a]] - f[u] >= min_persistence) found.emplace_back(f[peak[a]] - f[u], peak[a]);
       sets.parent[a] = b;
     }
   }
-  return prominent + 1; // the highest hill never dies
+  if (n > 0) found.emplace_back(HUGE_VAL, order.front()); // the highest hill never dies
+  std::sort(found.begin(), found.end(), [](const auto& x, const auto& y) { return x.first > y.first || (x.first == y.first && x.second < y.second); });
+  std::vector<Vertex> out;
+  for (const auto& [persistence, v] : found) out.emplace_back(static_cast<Mesh::size_type>(v));
+  return out;
 }
-
-} // namespace
 
 ShapeExtremities shape_extremities(const Mesh& mesh, const ShapeExtremityOptions& options) {
   if (mesh.number_of_faces() == 0) throw Error("shape_extremities: the mesh has no faces");
@@ -81,7 +86,7 @@ ShapeExtremities shape_extremities(const Mesh& mesh, const ShapeExtremityOptions
   }
   const std::vector<double> d = geodesic_distance(mesh, sources);
   const double scale = std::sqrt(CGAL::to_double(CGAL::Polygon_mesh_processing::area(mesh)));
-  const int maxima = prominent_maxima(mesh, d, options.min_prominence * scale);
+  const int maxima = int(prominent_peaks(mesh, d, options.min_prominence * scale).size());
   // Closed: the source is a tip too. With boundaries, the highest hill is where the cells of the
   // boundaries meet (the middle of a tube, the far side of a cut torus), not a limb.
   result.tips = border.empty() ? maxima + 1 : maxima - 1;

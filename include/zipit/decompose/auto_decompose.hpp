@@ -1,9 +1,9 @@
 #pragma once
 // Automatic cylinder decomposition of a genus-0 surface (closed or open).
 //
-// k extremities are picked by farthest-point sampling on geodesic distance (CGAL's heat method),
-// starting from the vertex farthest from the centroid; every boundary loop the mesh already has
-// counts as one extremity. A small geodesic hole is punched at each picked extremity and the
+// k extremities are picked by farthest-point sampling on geodesic distance (CGAL's heat method)
+// among the shape's tips (then among all vertices), starting from the vertex farthest from the
+// centroid; every boundary loop the mesh already has counts as one extremity. A small geodesic hole is punched at each picked extremity and the
 // surface is split into geodesic Voronoi cells around the extremities. Cells that are not annuli
 // are repaired (stray fragments merged into a neighbour, cells touching themselves at a vertex
 // relabelled there, a band-shaped cell - one wrapped around the surface, with two transition
@@ -22,6 +22,10 @@ struct AutoDecomposeOptions {
   /// Geodesic radius of each punched hole as a fraction of sqrt(surface area). The hole always
   /// removes at least the faces around one vertex.
   double hole_radius = 0.02;
+  /// Extremities are picked farthest first among the tips: peaks of the geodesic distance from
+  /// the first extremity (or the boundaries) at least this persistent, over sqrt(surface area)
+  /// (prominent_peaks()); plain farthest points only once every tip has a hole.
+  double tip_prominence = 0.05;
   /// Repair passes before giving up with an error.
   int max_repair_rounds = 64;
 };
