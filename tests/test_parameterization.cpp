@@ -285,7 +285,7 @@ TEST_CASE("parameterization: homer in six cylinders starts and ends flip-free", 
 TEST_CASE("parameterization: Newton with the exact-Hessian refinement and vertex sweeps ends no higher than plain "
           "projected Newton, flip-free, in at most 15 iterations",
           "[param][cgal]") {
-  for (const char* name : {"cow", "homer"}) {
+  for (const char* name : {"cow", "homer", "camel"}) {
     const std::optional<Mesh> found = test::cgal_test_mesh(name);
     if (!found) continue;
     INFO(name);
@@ -318,8 +318,10 @@ TEST_CASE("parameterization: Newton with the exact-Hessian refinement and vertex
     plain.vertex_sweeps = false;
     const auto [plain_iterations, plain_energy] = run(plain, false);
     const auto [iterations, energy] = run(SolverOptions{}, true);
-    // cow 14 iterations (plain projected Newton: 51 from this start, 33 from the Tutte heights),
-    // homer 9 (18, 29); energies cow 9.113520 (plain 9.113564, 9.115100), homer 5.743761.
+    // cow 12 iterations (14 without the patch Newton in the tail; plain projected Newton: 51 from
+    // this start, 33 from the Tutte heights), homer 9 (18, 29), camel 11 (20 without the patch,
+    // 65 from the Tutte heights); energies cow 9.113520 (plain 9.113564, 9.115100), homer
+    // 5.743761. Every step, the patch's included, lowers the energy and flips nothing.
     CHECK(iterations <= 15);
     CHECK(iterations < plain_iterations);
     CHECK(energy <= plain_energy * (1 + 1e-6));

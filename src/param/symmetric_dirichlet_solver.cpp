@@ -7,6 +7,8 @@
 #include <string>
 #include <utility>
 
+#include <Eigen/SparseCholesky>
+
 #include "zipit/mesh/error.hpp"
 #include "zipit/param/detail/symmetric_dirichlet_kernel.hpp"
 
@@ -28,6 +30,13 @@ constexpr int sweeps_per_iteration = 5, sweeps_at_start = 3;
 // The start's sweeps over every vertex stop after one that lowers the energy by less than this
 // fraction of it.
 constexpr double start_sweep_gain = 1e-3;
+// Newton on a patch replaces an iteration's sweeps once the global step lowers the energy by
+// less than this fraction of it (the tail: camel has minima within 1e-4 of each other, and a
+// patch in every iteration changed which one it reached, higher or lower); the patch grows from
+// at most this fraction of the vertices (and at most swept_vertices) by one ring, and makes at
+// most this many steps.
+constexpr double patch_tail = 1e-3, patch_seed_fraction = 0.03;
+constexpr int patch_steps = 20;
 
 const SymmetricDirichletProblem& checked(const SymmetricDirichletProblem& problem) {
   problem.validate();
@@ -58,6 +67,33 @@ Eigen::VectorXd flip_free_start(const SymmetricDirichletProblem& problem, const 
                 "flip-free map, e.g. a Tutte embedding");
   }
   return X;
+}
+
+// Preconditioned conjugate gradients on the exact Newton system H x = -g from x = 0, where
+// `solve` applies the projected Hessian's factorization and `times` the exact Hessian; pn =
+// solve(-g), the projected Newton direction. Stops at a small residual, after `iterations` or on
+// negative curvature, keeping the last iterate (pn if there is none). See newton_direction.
+template <class Solve, class Times>
+Eigen::VectorXd exact_newton_cg(const Eigen::VectorXd& g, const Eigen::VectorXd& pn, int iterations,
+                                const Solve& solve, const Times& times) {
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(g.size()), r = -g, y = pn, p = pn;
+  double ry = r.dot(y);
+  const double ry0 = ry;
+  for (int k = 0; k < iterations; ++k) {
+    const Eigen::VectorXd Ap = times(p);
+    const double pAp = p.dot(Ap);
+    if (!(pAp > 0)) break;
+    const double a = ry / pAp;
+    x += a * p;
+    r -= a * Ap;
+    if (k + 1 == iterations) break;
+    y = solve(r);
+    const double ry_next = r.dot(y);
+    if (!(ry_next >= cg_tolerance * cg_tolerance * ry0)) break;
+    p = y + (ry_next / ry) * p;
+    ry = ry_next;
+  }
+  return x.squaredNorm() > 0 ? x : pn;
 }
 
 } // namespace
@@ -160,24 +196,9 @@ Eigen::VectorXd SymmetricDirichletSolver::exact_hessian_times(const Eigen::Vecto
 Eigen::VectorXd SymmetricDirichletSolver::newton_direction(const Eigen::VectorXd& gz) {
   const Eigen::VectorXd pn = cholesky_.solve(-gz);
   if (options_.exact_hessian_iterations == 0) return pn;
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(gz.size()), r = -gz, y = pn, p = pn;
-  double ry = r.dot(y);
-  const double ry0 = ry;
-  for (int k = 0; k < options_.exact_hessian_iterations; ++k) {
-    const Eigen::VectorXd Ap = exact_hessian_times(p);
-    const double pAp = p.dot(Ap);
-    if (!(pAp > 0)) break;
-    const double a = ry / pAp;
-    x += a * p;
-    r -= a * Ap;
-    if (k + 1 == options_.exact_hessian_iterations) break;
-    y = cholesky_.solve(r);
-    const double ry_next = r.dot(y);
-    if (!(ry_next >= cg_tolerance * cg_tolerance * ry0)) break;
-    p = y + (ry_next / ry) * p;
-    ry = ry_next;
-  }
-  return x.squaredNorm() > 0 ? x : pn;
+  return exact_newton_cg(
+      gz, pn, options_.exact_hessian_iterations, [&](const Eigen::VectorXd& r) { return cholesky_.solve(r); },
+      [&](const Eigen::VectorXd& p) { return exact_hessian_times(p); });
 }
 
 SymmetricDirichletSolver::LineSearch SymmetricDirichletSolver::line_search(const Eigen::VectorXd& dX,
@@ -302,9 +323,10 @@ double SymmetricDirichletSolver::vertex_step(std::size_t v) {
 // local (a few dozen compressed triangles, where the energy is far from its quadratic model at
 // the global step's length). Single vertices relinearize at every move, and are cheap. Before
 // the first iteration every vertex is swept; after each, the swept_vertices with the largest
-// |g|^2 / tr H of their own coordinates. Moves only lower the energy and flip nothing, and only
-// coordinates that are unknowns of their own, so X = N z + x0 still holds.
-void SymmetricDirichletSolver::sweep_vertices(bool every_vertex) {
+// |g|^2 / tr H of their own coordinates, or in the tail (`tail`) Newton on a patch grown from the
+// first of them instead. Moves only lower the energy and flip nothing, and only coordinates that
+// are unknowns of their own, so X = N z + x0 still holds.
+void SymmetricDirichletSolver::sweep_vertices(bool every_vertex, bool tail) {
   if (vertex_first_.empty()) build_vertex_map();
   const RestTriangles& rest = problem_.rest;
   const std::size_t nv = vertex_first_.size() - 1;
@@ -338,6 +360,14 @@ void SymmetricDirichletSolver::sweep_vertices(bool every_vertex) {
     const std::size_t count = std::min(score.size(), swept_vertices);
     std::partial_sort(score.begin(), score.begin() + std::ptrdiff_t(count), score.end());
     for (std::size_t i = 0; i < count; ++i) order.push_back(score[i].second);
+    if (options_.patch_newton && tail) {
+      const std::size_t seeds = std::min(order.size(), std::size_t(patch_seed_fraction * double(nv)));
+      order.resize(seeds);
+      if (!order.empty()) {
+        patch_newton(order);
+        return;
+      }
+    }
   }
   const int sweeps = every_vertex ? sweeps_at_start : sweeps_per_iteration;
   for (int sweep = 0; sweep < sweeps; ++sweep) {
@@ -350,13 +380,187 @@ void SymmetricDirichletSolver::sweep_vertices(bool every_vertex) {
   }
 }
 
+// Newton on a patch: the seeds and their neighbours, in those of their coordinates that are
+// unknowns of their own, every other vertex fixed. In the tail the slow mode is local: on camel
+// 76-90 % of the squared displacement of its last ten iterations was on 100 vertices, one
+// connected cluster, which the global iterations moved down a long valley by 1e-5 of the energy
+// each and the vertex sweeps after them did not take down either. The patch's problem is small
+// (a few thousand unknowns), so many of its
+// steps cost about one global iteration: each is a projected Newton step refined by conjugate
+// gradients on the exact Hessian as in newton_direction, with the global line search's rules
+// (flip-free, Armijo, doubling). Stops after patch_steps, or after a step lowering the energy by
+// less than relative_tolerance of it; moves only lower the energy and flip nothing.
+void SymmetricDirichletSolver::patch_newton(std::vector<std::size_t> patch) {
+  const RestTriangles& rest = problem_.rest;
+  const std::size_t nv = vertex_first_.size() - 1;
+  std::vector<char> in_patch(nv, 0), in_triangles(rest.area.size(), 0);
+  for (std::size_t v : patch) in_patch[v] = 1;
+  const std::size_t seeds = patch.size();
+  std::vector<std::size_t> triangles;
+  for (std::size_t i = 0; i < seeds; ++i) {
+    for (int k = vertex_first_[patch[i]]; k < vertex_first_[patch[i] + 1]; ++k) {
+      for (Eigen::Index w : rest.corners[std::size_t(vertex_triangles_[std::size_t(k)])]) {
+        if (!in_patch[std::size_t(w)]) {
+          in_patch[std::size_t(w)] = 1;
+          patch.push_back(std::size_t(w));
+        }
+      }
+    }
+  }
+  // The patch's unknowns, per coordinate of X (-1: fixed), and every triangle they move.
+  std::vector<int> local(2 * nv, -1);
+  int n = 0;
+  for (std::size_t v : patch) {
+    for (std::size_t i = 0; i < 2; ++i) {
+      if (own_column_[2 * v + i] >= 0) local[2 * v + i] = n++;
+    }
+  }
+  if (n == 0) return;
+  for (std::size_t v : patch) {
+    for (int k = vertex_first_[v]; k < vertex_first_[v + 1]; ++k) {
+      const std::size_t t = std::size_t(vertex_triangles_[std::size_t(k)]);
+      if (!in_triangles[t]) {
+        in_triangles[t] = 1;
+        triangles.push_back(t);
+      }
+    }
+  }
+  auto unknown = [&](std::size_t j, int a) {
+    return local[2 * std::size_t(rest.corners[triangles[j]][std::size_t(a / 2)]) + std::size_t(a % 2)];
+  };
+  // The patch Hessian's pattern (lower triangle) and where each triangle's entries go, built once.
+  Eigen::SparseMatrix<double> H(n, n);
+  std::vector<int> slots(36 * triangles.size(), -1), diagonal(static_cast<std::size_t>(n), 0);
+  {
+    std::vector<Eigen::Triplet<double>> pattern;
+    for (std::size_t j = 0; j < triangles.size(); ++j) {
+      for (int a = 0; a < 6; ++a) {
+        for (int b = 0; b < 6; ++b) {
+          if (unknown(j, a) >= 0 && unknown(j, b) >= unknown(j, a)) pattern.emplace_back(unknown(j, b), unknown(j, a), 0.0);
+        }
+      }
+    }
+    H.setFromTriplets(pattern.begin(), pattern.end());
+    H.makeCompressed();
+  }
+  auto slot = [&](int row, int column) {
+    const int* rows = H.innerIndexPtr();
+    return int(std::lower_bound(rows + H.outerIndexPtr()[column], rows + H.outerIndexPtr()[column + 1], row) - rows);
+  };
+  for (int i = 0; i < n; ++i) diagonal[std::size_t(i)] = slot(i, i);
+  for (std::size_t j = 0; j < triangles.size(); ++j) {
+    for (int a = 0; a < 6; ++a) {
+      for (int b = 0; b < 6; ++b) {
+        if (unknown(j, a) >= 0 && unknown(j, b) >= unknown(j, a)) slots[36 * j + std::size_t(6 * a + b)] = slot(unknown(j, b), unknown(j, a));
+      }
+    }
+  }
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+  ldlt.analyzePattern(H);
+  // What the projection dropped, as in exact_hessian_times: (triangle's index in `triangles`, c).
+  std::vector<std::pair<std::size_t, Eigen::Matrix<double, 6, 1>>> clamped;
+  auto exact_times = [&](const Eigen::VectorXd& v) {
+    Eigen::VectorXd y = H.selfadjointView<Eigen::Lower>() * v;
+    for (const auto& [j, c] : clamped) {
+      double s = 0;
+      for (int a = 0; a < 6; ++a) s += unknown(j, a) >= 0 ? c[a] * v[unknown(j, a)] : 0.0;
+      for (int a = 0; a < 6; ++a) {
+        if (unknown(j, a) >= 0) y[unknown(j, a)] -= s * c[a];
+      }
+    }
+    return y;
+  };
+  Eigen::VectorXd g(n), dX = Eigen::VectorXd::Zero(X_.size());
+  auto patch_energy = [&](double alpha) { // area times D over the patch's triangles at X + alpha dX
+    double sum = 0;
+    for (std::size_t t : triangles) {
+      const auto& c = rest.corners[t];
+      const Eigen::Matrix2d E = detail::uv_edges(c, X_) + alpha * detail::uv_edges(c, dX);
+      sum += detail::weighted_symmetric_dirichlet(E * rest.inverse_edges[t], rest.area[t]);
+    }
+    return sum;
+  };
+  const double enough = options_.relative_tolerance * energy_ * rest.total_area;
+  for (int step = 0; step < patch_steps; ++step) {
+    g.setZero();
+    std::fill(H.valuePtr(), H.valuePtr() + H.nonZeros(), 0.0);
+    clamped.clear();
+    for (std::size_t j = 0; j < triangles.size(); ++j) {
+      const std::size_t t = triangles[j];
+      const Eigen::Matrix<double, 4, 6> B = detail::jacobian_derivative(rest.inverse_edges[t]);
+      Eigen::Vector4d gj;
+      Eigen::Matrix4d hj;
+      std::pair<double, Eigen::Vector4d> dropped;
+      detail::symmetric_dirichlet_derivatives(triangle_jacobian(rest, t, X_), true, gj, hj, &dropped);
+      if (dropped.first < 0) clamped.push_back({j, std::sqrt(-rest.area[t] * dropped.first) * (B.transpose() * dropped.second)});
+      const Eigen::Matrix<double, 6, 1> gl = rest.area[t] * B.transpose() * gj;
+      const Eigen::Matrix<double, 6, 6> hl = rest.area[t] * B.transpose() * hj * B;
+      for (int a = 0; a < 6; ++a) {
+        if (unknown(j, a) < 0) continue;
+        g[unknown(j, a)] += gl[a];
+        for (int b = 0; b < 6; ++b) {
+          const int k = slots[36 * j + std::size_t(6 * a + b)];
+          if (k >= 0) H.valuePtr()[k] += hl(b, a);
+        }
+      }
+    }
+    // The same tiny shift as factorize_model's first try, for directions the projection leaves flat.
+    double trace = 0;
+    for (int k : diagonal) trace += H.valuePtr()[k];
+    for (int k : diagonal) H.valuePtr()[k] += 1e-10 * trace / n;
+    ldlt.factorize(H);
+    if (ldlt.info() != Eigen::Success) return;
+    const Eigen::VectorXd pn = ldlt.solve(-g);
+    const Eigen::VectorXd d =
+        options_.exact_hessian_iterations == 0
+            ? pn
+            : exact_newton_cg(g, pn, options_.exact_hessian_iterations,
+                              [&](const Eigen::VectorXd& r) { return Eigen::VectorXd(ldlt.solve(r)); }, exact_times);
+    const double slope = g.dot(d);
+    if (!(slope < 0)) return;
+    for (std::size_t v : patch) {
+      for (std::size_t i = 0; i < 2; ++i) {
+        if (local[2 * v + i] >= 0) dX[Eigen::Index(2 * v + i)] = d[local[2 * v + i]];
+      }
+    }
+    double flip_free = std::numeric_limits<double>::infinity();
+    for (std::size_t t : triangles) {
+      const auto& c = rest.corners[t];
+      flip_free = std::min(flip_free, detail::flip_free_step(detail::uv_edges(c, X_), detail::uv_edges(c, dX)));
+    }
+    const double e0 = patch_energy(0);
+    double alpha = std::min(1.0, flip_margin * flip_free);
+    double e = patch_energy(alpha);
+    while (e > e0 + armijo * alpha * slope && alpha > smallest_step) {
+      alpha *= 0.5;
+      e = patch_energy(alpha);
+    }
+    while (alpha >= 1.0 && 2 * alpha <= flip_margin * flip_free && alpha < 64) {
+      const double longer = patch_energy(2 * alpha);
+      if (!(longer < e)) break;
+      alpha *= 2;
+      e = longer;
+    }
+    if (!(e < e0)) return;
+    for (std::size_t v : patch) {
+      for (std::size_t i = 0; i < 2; ++i) {
+        const int l = local[2 * v + i];
+        if (l < 0) continue;
+        X_[Eigen::Index(2 * v + i)] += alpha * d[l];
+        z_[own_column_[2 * v + i]] += alpha * d[l];
+      }
+    }
+    if (e0 - e < enough) return;
+  }
+}
+
 SolverStep SymmetricDirichletSolver::accept(const Eigen::VectorXd& dz, const Eigen::VectorXd& dX,
                                             const LineSearch& search) {
   X_ += search.alpha * dX;
   z_ += search.alpha * dz;
   double energy = search.energy;
   if (options_.method == SolverMethod::newton && options_.vertex_sweeps) {
-    sweep_vertices(false);
+    sweep_vertices(false, search.energy > energy_ * (1 - patch_tail));
     energy = symmetric_dirichlet_energy(problem_.rest, X_);
   }
   ++iterations_;
@@ -387,7 +591,7 @@ SolverStep SymmetricDirichletSolver::step() {
   const bool newton = options_.method == SolverMethod::newton;
   bool swept = false; // the start's sweep moved z: this call is an iteration whatever follows
   if (newton && options_.vertex_sweeps && iterations_ == 0 && !swept_start_) {
-    sweep_vertices(true);
+    sweep_vertices(true, false);
     swept_start_ = true;
     const double energy = symmetric_dirichlet_energy(problem_.rest, X_);
     swept = energy < energy_;

@@ -30,6 +30,11 @@ struct SolverOptions {
   /// (three times, or until a sweep lowers the energy by less than 1e-3 of it) and over the
   /// vertices with the largest local gradient after each one.
   bool vertex_sweeps = true;
+  /// Newton with vertex_sweeps only: in the tail (once an iteration's global step lowers the
+  /// energy by less than 1e-3 of it), Newton on the patch of those vertices and their neighbours
+  /// instead of that iteration's sweeps, until a patch step lowers the energy by less than
+  /// relative_tolerance of it (at most 20 steps).
+  bool patch_newton = true;
   /// Called after every iteration; may be empty.
   std::function<void(const SolverProgress&)> progress;
 

@@ -3,7 +3,8 @@
 // flip-free from a flip-free start: projected Newton or SLIM for the direction, then a line
 // search that never leaves the flip-free region (paper section 3.2). Newton's direction is
 // refined by conjugate gradients on the exact Hessian, and vertex-by-vertex Newton sweeps follow
-// each iteration (SolverOptions::exact_hessian_iterations, vertex_sweeps).
+// each iteration, or in the tail Newton on a patch of vertices (SolverOptions::
+// exact_hessian_iterations, vertex_sweeps, patch_newton).
 #include <optional>
 #include <vector>
 
@@ -56,8 +57,8 @@ public:
 
   /// One iteration: the method's direction, then the flip-free line search (max step from
   /// det J = 0, Armijo backtracking, then doubling while the energy keeps falling); for Newton
-  /// with vertex_sweeps, then the sweeps (and before the first iteration, one over every vertex:
-  /// the first iteration's decrease includes it).
+  /// with vertex_sweeps, then the sweeps or, in the tail, Newton on a patch (and before the first
+  /// iteration, one sweep over every vertex: the first iteration's decrease includes it).
   SolverStep step();
   /// Steps until a step converges or max_iterations iterations have been made in all.
   SolverResult solve();
@@ -83,7 +84,8 @@ private:
   void build_vertex_map();
   double vertex_energy(std::size_t v, const Eigen::Vector2d& d) const;
   double vertex_step(std::size_t v);
-  void sweep_vertices(bool every_vertex);
+  void sweep_vertices(bool every_vertex, bool tail);
+  void patch_newton(std::vector<std::size_t> patch);
 
   const SymmetricDirichletProblem& problem_;
   SolverOptions options_;
