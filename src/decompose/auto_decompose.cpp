@@ -615,6 +615,17 @@ AutoDecomposition auto_decompose(const Mesh& mesh, int k, const AutoDecomposeOpt
     result.repairs += changed;
     if (changed == 0) break;
   }
+  // A repair can merge a whole cell into its neighbours (a cell squeezed between many holes):
+  // number the cells left without gaps, as decompose() expects.
+  std::map<int, int> renumbered;
+  for (int l : result.labels) {
+    if (l >= 0) renumbered.emplace(l, 0);
+  }
+  int next = 0;
+  for (auto& [label, to] : renumbered) to = next++;
+  for (int& l : result.labels) {
+    if (l >= 0) l = renumbered[l];
+  }
   try {
     result.decomposition = decompose(mesh, result.labels);
   } catch (const Error& e) {
