@@ -44,7 +44,7 @@ zipit_module(mesh DEPENDS Eigen3::Eigen CGAL::CGAL SOURCES
   src/mesh/mesh_io.cpp src/mesh/input_file.cpp src/mesh/text_lines.cpp src/mesh/read_off.cpp
   src/mesh/read_obj.cpp src/mesh/read_ply.cpp src/mesh/read_stl.cpp src/mesh/eigen_adapters.cpp src/mesh/topology.cpp src/mesh/shapes.cpp
   src/mesh/simplify.cpp src/mesh/triangulate_polygon.cpp src/mesh/repair.cpp src/mesh/remesh.cpp
-  src/mesh/up_axis.cpp)
+  src/mesh/up_axis.cpp src/mesh/fill_holes.cpp)
 zipit_module(decompose DEPENDS zipit::mesh SOURCES
   src/decompose/labels.cpp src/decompose/segmentation_view.cpp src/decompose/decomposition.cpp
   src/decompose/auto_decompose.cpp src/decompose/interface_copies.cpp

@@ -14,6 +14,7 @@ add_executable(zipit_tests
   test_decomposition.cpp
   test_auto_decompose.cpp
   test_open_loops.cpp
+  test_fill_holes.cpp
   test_edge_cuts.cpp
   test_cli.cpp
   test_parameterization.cpp

@@ -11,6 +11,7 @@
 #include "zipit/mesh/simplify.hpp"
 #include "zipit/mesh/repair.hpp"
 #include "zipit/mesh/remesh.hpp"
+#include "zipit/mesh/fill_holes.hpp"
 #include "zipit/mesh/up_axis.hpp"
 #include "zipit/atlas/atlas_chart.hpp"
 #include "zipit/atlas/cylinder_atlas.hpp"

@@ -287,6 +287,17 @@ void show_progress(zipit::PipelineOptions& o) {
   };
 }
 
+// input.repairs' line for --fill-holes: "closed 96 holes at most 500 mm around (3412 faces added),
+// 10 longer kept open".
+std::string filled_holes_note(const zipit::HoleFilling& h, double bound_mm) {
+  std::string note = "closed " + zipit::cli::count_of(static_cast<long long>(h.filled), "hole") + " at most " +
+                     std::to_string(std::lround(bound_mm)) + " mm around (--fill-holes; " +
+                     zipit::cli::count_of(h.faces_added, "face") + " added)";
+  if (h.failed > 0) note += ", " + std::to_string(h.failed) + " no triangulation could close";
+  if (h.kept > h.failed) note += ", " + std::to_string(h.kept - h.failed) + " longer kept open";
+  return note;
+}
+
 json make_report(const zipit::cli::MakeArgs& a, const zipit::Mesh& mesh, const zipit::PipelineResult& run,
                  bool whole_run) {
   json report;
@@ -456,7 +467,9 @@ int run_make(const zipit::cli::MakeArgs& a, const zipit::RepairOptions& repair) 
 
   const bool whole_run = o.stop_after == zipit::PipelineStage::plan;
   json report = make_report(a, mesh, run, whole_run);
-  zipit::cli::add_intake_report(report["input"], repaired.repairs, run.remesh);
+  std::vector<std::string> repairs = repaired.repairs;
+  if (run.filled_holes.filled + run.filled_holes.failed > 0) repairs.push_back(filled_holes_note(run.filled_holes, a.fill_holes));
+  zipit::cli::add_intake_report(report["input"], repairs, run.remesh);
   const zipit::cli::UpChoice up = zipit::cli::choose_up(a.up, mesh);
   report["input"]["up"] = zipit::cli::up_report(up);
   std::vector<std::string> written;
@@ -477,7 +490,7 @@ int run_make(const zipit::cli::MakeArgs& a, const zipit::RepairOptions& repair) 
   write_json_file(out.file("report.json"), report);
   out.commit();
   if (!a.quiet) {
-    for (const std::string& repair : repaired.repairs) std::cout << "repaired: " << repair << "\n";
+    for (const std::string& repair : repairs) std::cout << "repaired: " << repair << "\n";
     if (run.remesh.remeshed) {
       std::cout << "remeshed: " << run.remesh.faces_before << " -> " << run.remesh.faces_after << " faces, edges of "
                 << run.remesh.edge_length << " mm, " << run.remesh.sharp_edges << " sharp edges kept (" << run.remesh.reason

@@ -41,6 +41,7 @@ inline PipelineOptions pipeline_options(const MakeArgs& a) {
   o.plan.seam_allowance = a.seam_allowance;
   o.plan.model = std::filesystem::path(a.mesh).stem().string(); // the sheets' titles
   o.remesh = parse_remesh(a.remesh);
+  o.fill_holes_mm = a.fill_holes;
   std::tie(o.simplify, o.simplify_faces) = parse_simplify(a.simplify);
   if (a.stop_after == "spiral") o.stop_after = PipelineStage::spiral;
   return o;

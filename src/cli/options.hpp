@@ -107,6 +107,7 @@ inline std::string flag_for_option(const std::string& option) {
       {"simplify", "--simplify"},
       {"simplify_faces", "--simplify"},
       {"remesh.edge_length", "--remesh"},
+      {"fill_holes_mm", "--fill-holes"},
       {"repair.largest_component", "--largest-component"},
   };
   for (const auto& [name, flag] : flags) {
@@ -131,6 +132,7 @@ struct MakeArgs {
   bool force = false; // write into an --out that holds files zipit did not write
   std::string simplify = "auto"; // auto, off or a face count (parse_simplify)
   std::string remesh = "auto"; // auto, off or an edge length in mm
+  double fill_holes = 0;       // --fill-holes MM: close boundary loops at most MM long (0: none)
   bool no_viewer = false; // --no-viewer: no viewer.html
   std::string pieces = "fewest"; // fewest (seams) or packed (sheets): --pieces
 };
@@ -239,6 +241,8 @@ inline void add_options(CLI::App& app, Options& o) {
   o.make_cmd->add_flag("--force", o.make_args.force, "write into --out even if it holds files zipit did not write (they are left alone)");
   o.make_cmd->add_option("--remesh", o.make_args.remesh,
                          "auto (default: only a mesh too coarse or uneven for the ribbon), off, or an edge length in mm");
+  o.make_cmd->add_option("--fill-holes", o.make_args.fill_holes,
+                         "close every hole (boundary loop) at most MM mm around, after scaling to --size (default 0: none)");
   o.make_cmd->add_flag("--largest-component", o.largest_component, "keep the largest connected part of the mesh");
   o.make_cmd->add_flag("--no-viewer", o.make_args.no_viewer, "write no viewer.html (the interactive 3D and plan page)");
 }

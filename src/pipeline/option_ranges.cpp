@@ -41,6 +41,11 @@ void check_option_ranges(const PipelineOptions& o) {
   check_range(o.unfold.bed_width, "unfold.bed_width", 0, largest_mm, "a bed width in mm");
   check_range(o.unfold.bed_height, "unfold.bed_height", 0, largest_mm, "a bed height in mm");
   check_range(o.plan.seam_allowance, "plan.seam_allowance", 0, widest_seam_allowance_mm, "a seam allowance in mm");
+  check_range(o.fill_holes_mm, "fill_holes_mm", 0, largest_mm, "a perimeter in mm (0: no hole filled)");
+  if (o.fill_holes_mm > 0 && !o.labels.empty()) {
+    throw OptionError("fill_holes_mm", "cannot be combined with a labels file: the faces that close a hole would have no "
+                                       "label (fill the holes in your mesh and label it again)");
+  }
   if (o.simplify == Simplify::to_faces) {
     check_range(double(o.simplify_faces), "simplify_faces", 4, o.limits.max_faces, "a face count");
   }

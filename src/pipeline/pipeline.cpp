@@ -1,5 +1,6 @@
 #include "zipit/pipeline/pipeline.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -11,6 +12,7 @@
 #include "zipit/mesh/detail/stats.hpp"
 #include "zipit/param/cylinder_atlas_from_param.hpp"
 #include "zipit/mesh/error.hpp"
+#include "zipit/mesh/topology.hpp"
 #include "zipit/pipeline/detail/finite_output.hpp"
 #include "zipit/pipeline/detail/option_ranges.hpp"
 #include "zipit/pipeline/detail/intake_remesh.hpp"
@@ -123,6 +125,23 @@ void simplify_stage(const PipelineOptions& o, PipelineResult& r) {
   r.simplified = simplify_mesh(r.mesh, target);
 }
 
+// A mesh riddled with holes (a damaged scan) needs a cylinder per hole: the refusal names the
+// intake step that closes them, with the sizes to choose its bound from.
+std::string many_holes_hint(const Mesh& mesh, const PipelineOptions& o) {
+  constexpr std::size_t many = 8;
+  const std::vector<BoundaryLoop> loops = boundary_loops(mesh);
+  if (loops.size() < many) return "";
+  std::vector<double> lengths;
+  for (const BoundaryLoop& l : loops) lengths.push_back(l.length);
+  std::sort(lengths.begin(), lengths.end());
+  const auto mm = [](double x) { return std::to_string(std::lround(std::ceil(x))); };
+  return "; the mesh has " + std::to_string(loops.size()) + " holes (" + mm(lengths.front()) + " to " + mm(lengths.back()) +
+         " mm around, half of them under " + mm(lengths[lengths.size() / 2]) +
+         " mm), each needing a cylinder: " +
+         (o.fill_holes_mm > 0 ? "a --fill-holes larger than " + mm(o.fill_holes_mm) + " closes more of them"
+                              : "--fill-holes MM closes those at most MM mm around");
+}
+
 // `auto_k` overrides o.auto_k (0: K from the shape).
 void decompose_stage(const PipelineOptions& o, int auto_k, PipelineResult& r) {
   SurfaceDecomposition s;
@@ -130,7 +149,13 @@ void decompose_stage(const PipelineOptions& o, int auto_k, PipelineResult& r) {
     AutoSurfaceOptions a;
     a.k = std::max(0, auto_k);
     a.max_k = max_auto_k(r.mesh, o.limits);
-    s = auto_decompose_surface(r.mesh, a);
+    try {
+      s = auto_decompose_surface(r.mesh, a);
+    } catch (const OptionError&) {
+      throw;
+    } catch (const Error& e) {
+      throw Error(e.what() + many_holes_hint(r.mesh, o));
+    }
   } else {
     s = decompose_surface(r.mesh, o.labels, o.cuts);
   }
@@ -187,6 +212,7 @@ PipelineResult run_pipeline(const Mesh& input, const PipelineOptions& o) {
   const auto t0 = Clock::now();
   PipelineResult r;
   scale_to_size(input, o.size_mm, r);
+  if (o.fill_holes_mm > 0) r.filled_holes = fill_holes(r.mesh, o.fill_holes_mm);
   simplify_stage(o, r);
   const bool simplified = r.simplified.faces_after != r.simplified.faces_before;
   if (simplified) r.seconds["simplify"] = r.simplified.seconds;

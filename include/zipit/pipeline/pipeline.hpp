@@ -10,6 +10,7 @@
 #include "zipit/atlas/cylinder_atlas.hpp"
 #include "zipit/decompose/decomposition.hpp"
 #include "zipit/mesh/simplify.hpp"
+#include "zipit/mesh/fill_holes.hpp"
 #include "zipit/mesh/remesh.hpp"
 #include "zipit/decompose/edge_cuts.hpp"
 #include "zipit/plan/fabrication.hpp"
@@ -64,6 +65,10 @@ struct PipelineOptions {
   /// Remeshing of the scaled mesh before decomposition (its edge_length in mm); automatic:
   /// only when too coarse or uneven for the cylinders and the ribbon (detail/intake_remesh.hpp).
   RemeshOptions remesh;
+  /// Boundary loops of the scaled mesh at most this long (mm) are closed at intake, before
+  /// simplifying and remeshing (fill_holes()); 0 closes none. Not with `labels` (the new faces
+  /// would have none).
+  double fill_holes_mm = 0;
   /// The last stage to run; the result's later fields stay empty (`zipit make --stop-after`).
   PipelineStage stop_after = PipelineStage::plan;
   /// Called when a stage starts, with stage_name() of it.
@@ -81,6 +86,7 @@ struct PipelineResult {
   Mesh mesh;               ///< the input scaled to mm (simplified, remeshed), cut open along `cuts` (same faces)
   SimplifyResult simplified; ///< faces_before == faces_after when the mesh was used as given
   RemeshReport remesh;     ///< what remeshing at intake did
+  HoleFilling filled_holes; ///< what PipelineOptions::fill_holes_mm closed
   double scale = 1;        ///< mm per input unit
   Decomposition decomposition;
   std::vector<EdgeCut> cuts;            ///< edge cuts made (given or handle cuts), lengths in mm
