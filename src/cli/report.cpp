@@ -53,7 +53,8 @@ std::vector<ClassifiedLoop> classified_open_loops(const Mesh& mesh, const Decomp
     const bool cut = !s.punched && std::all_of(s.points.begin(), s.points.end(), [&](const Point_3& p) {
       return on_cut.count({p.x(), p.y(), p.z()}) > 0;
     });
-    out.push_back({std::move(s), s.punched ? "hole" : cut ? "cut" : "open end"});
+    const char* kind = s.punched ? "hole" : cut ? "cut" : "open end";
+    out.push_back({std::move(s), kind});
   }
   return out;
 }

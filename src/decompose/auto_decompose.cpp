@@ -561,6 +561,7 @@ AutoDecomposition auto_decompose(const Mesh& mesh, int k, const AutoDecomposeOpt
   // distance from where sampling starts; only when they run out do plain farthest points follow.
   std::vector<Vertex> tips;
   std::vector<char> taken;
+  bool tips_found = false;
   const double scale = std::sqrt(CGAL::Polygon_mesh_processing::area(mesh));
   for (int j = 0; j < picks; ++j) {
     Vertex v;
@@ -568,9 +569,10 @@ AutoDecomposition auto_decompose(const Mesh& mesh, int k, const AutoDecomposeOpt
       v = farthest_from_centroid(mesh);
     } else {
       const std::vector<double> d = geodesics.from(all_sources);
-      if (tips.empty() && taken.empty()) {
+      if (!tips_found) { // from the first distance: the boundaries', or the first hole's
         tips = prominent_peaks(mesh, d, options.tip_prominence * scale);
         taken.assign(tips.size(), 0);
+        tips_found = true;
       }
       int best = -1;
       for (int t = 0; t < int(tips.size()); ++t) {

@@ -7,6 +7,7 @@ namespace zipit {
 namespace {
 
 // The removed faces reachable from the far sides of the loop's halfedges through removed faces.
+// Per loop, not shared: both ends of a lone tube can open onto one removed band (the torus).
 std::size_t hole_faces(const Mesh& mesh, const Decomposition& d, const CylinderLoop& loop) {
   std::vector<char> seen(mesh.number_of_faces(), 0);
   std::vector<Face> stack;
