@@ -104,6 +104,22 @@ TEST_CASE("optimizer: Newton and SLIM flatten a bumpy disk to the same energy", 
   CHECK(energy[1] == Approx(energy[0]).epsilon(1e-6));
 }
 
+TEST_CASE("optimizer: the decrement test stops Newton no later, within the tolerance", "[optimizer]") {
+  const BumpyDisk disk = bumpy_disk(12, 0.8);
+  SolverOptions on = with(SolverMethod::newton), off = on;
+  off.decrement_stop = false;
+  SymmetricDirichletSolver a(disk.problem, disk.z(), on), b(disk.problem, disk.z(), off);
+  const SolverResult ra = a.solve(), rb = b.solve();
+  REQUIRE(ra.converged);
+  REQUIRE(rb.converged);
+  CHECK(ra.stop == SolverStop::small_decrease);
+  CHECK(ra.iterations <= rb.iterations);
+  CHECK(ra.energy_history.size() == std::size_t(ra.iterations) + 1);
+  // Stopped where the model promised less than half the tolerance: within it of the other stop.
+  CHECK(ra.energy <= rb.energy * (1 + on.relative_tolerance));
+  CHECK(flipped_triangles(disk.problem.rest, a.uv()) == 0);
+}
+
 TEST_CASE("optimizer: a flat disk from a sheared start becomes an isometry", "[optimizer]") {
   const int n = 10;
   const Mesh square = height_field(n, 0.0);

@@ -37,6 +37,10 @@ constexpr double start_sweep_gain = 1e-3;
 // most this many steps.
 constexpr double patch_tail = 1e-3, patch_seed_fraction = 0.03;
 constexpr int patch_steps = 20;
+// The Newton decrement test (SolverOptions::decrement_stop): converged, without taking the step,
+// when the exact model promises the full step less than this fraction of relative_tolerance and
+// the last iteration lowered the energy by less than decrement_guard of it (Newton's regime).
+constexpr double decrement_fraction = 0.5, decrement_guard = 1e-4;
 
 const SymmetricDirichletProblem& checked(const SymmetricDirichletProblem& problem) {
   problem.validate();
@@ -610,6 +614,14 @@ SolverStep SymmetricDirichletSolver::step() {
   const Eigen::VectorXd dX = problem_.N * dz;
   const double slope = grad_.dot(dX);
   if (!(slope < 0)) return no_step(SolverStop::no_descent);
+  // At the end Newton converges quadratically (bull: 1e-5, 1.1e-6, 3.6e-8 of the energy in its
+  // last three iterations), and the decrease test needs one iteration past the point where the
+  // model already knew: its predicted decrease was 3.5e-8 there, the actual one 3.3e-8.
+  if (newton && options_.decrement_stop && iterations_ > 0 &&
+      history_[history_.size() - 2] - energy_ < decrement_guard * energy_) {
+    const double predicted = -(gz.dot(dz) + 0.5 * dz.dot(exact_hessian_times(dz)));
+    if (predicted < decrement_fraction * options_.relative_tolerance * energy_) return no_step(SolverStop::small_decrease);
+  }
   const LineSearch search = line_search(dX, slope);
   if (!(search.energy < energy_)) return no_step(SolverStop::no_decrease, search.flip_free);
   return accept(dz, dX, search);

@@ -35,6 +35,10 @@ struct SolverOptions {
   /// instead of that iteration's sweeps, until a patch step lowers the energy by less than
   /// relative_tolerance of it (at most 20 steps).
   bool patch_newton = true;
+  /// Newton only: also converged, before an iteration's step, when the exact Hessian's model
+  /// predicts the full step lowers the energy by less than half relative_tolerance of it and the
+  /// last iteration lowered it by less than 1e-4 of it (the Newton decrement test).
+  bool decrement_stop = true;
   /// Called after every iteration; may be empty.
   std::function<void(const SolverProgress&)> progress;
 
