@@ -20,7 +20,8 @@ using ParamProgress = SolverProgress;
 struct ParamOptions {
   ParamSolver solver = ParamSolver::newton;
   int max_iterations = 200;
-  /// Stop when the energy decreases by less than this fraction in one iteration.
+  /// Stop when the energy decreases by less than this fraction in one iteration, or (Newton)
+  /// when the Newton model predicts the next one would lower it by less than half of it.
   double relative_tolerance = 1e-6;
   /// Called after every iteration; may be empty.
   std::function<void(const ParamProgress&)> progress;

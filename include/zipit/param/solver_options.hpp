@@ -21,7 +21,8 @@ struct SolverOptions {
   SolverMethod method = SolverMethod::newton;
   /// solve() stops after this many iterations (>= 0), counting those step() made before.
   int max_iterations = 200;
-  /// Converged when one iteration lowers the energy by less than this fraction (> 0).
+  /// Converged when one iteration lowers the energy by less than this fraction (> 0); see also
+  /// decrement_stop.
   double relative_tolerance = 1e-6;
   /// Newton only: conjugate gradient iterations (>= 0) on the exact Hessian per iteration,
   /// preconditioned by the projected Hessian's factorization; 0 is plain projected Newton.
