@@ -21,7 +21,8 @@ struct SolverOptions {
   SolverMethod method = SolverMethod::newton;
   /// solve() stops after this many iterations (>= 0), counting those step() made before.
   int max_iterations = 200;
-  /// Converged when one iteration lowers the energy by less than this fraction (> 0).
+  /// Converged when one iteration lowers the energy by less than this fraction (> 0); see also
+  /// decrement_stop.
   double relative_tolerance = 1e-6;
   /// Newton only: conjugate gradient iterations (>= 0) on the exact Hessian per iteration,
   /// preconditioned by the projected Hessian's factorization; 0 is plain projected Newton.
@@ -35,6 +36,10 @@ struct SolverOptions {
   /// instead of that iteration's sweeps, until a patch step lowers the energy by less than
   /// relative_tolerance of it (at most 20 steps).
   bool patch_newton = true;
+  /// Newton only: also converged, before an iteration's step, when the exact Hessian's model
+  /// predicts the full step lowers the energy by less than half relative_tolerance of it and the
+  /// last iteration lowered it by less than 1e-4 of it (the Newton decrement test).
+  bool decrement_stop = true;
   /// Called after every iteration; may be empty.
   std::function<void(const SolverProgress&)> progress;
 
