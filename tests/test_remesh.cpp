@@ -135,3 +135,20 @@ TEST_CASE("remesh: a 12-face cube zips end to end", "[remesh][pipeline]") {
   CHECK(r.ribbon_metrics.hausdorff / r.ribbon_metrics.bbox_diagonal < 0.15);
   CHECK(r.layout.pieces.size() >= 1);
 }
+
+TEST_CASE("remesh: on a cube the curve crosses its interface straight though the 3D chords bend over an edge",
+          "[remesh][spiral]") {
+  // K from the shape: two cylinders, one crossing, on a cube edge's neighbourhood. The chords to
+  // the samples either side bend by the dihedral angle; within the surface the curve goes on.
+  PipelineOptions o;
+  o.auto_k = -1;
+  o.stop_after = PipelineStage::spiral;
+  const PipelineResult r = run_pipeline(cube(1), o);
+  REQUIRE(r.spiral.kink_degrees.size() >= 1);
+  REQUIRE(r.spiral.crossing_turn_degrees.size() == r.spiral.kink_degrees.size());
+  const double chords = *std::max_element(r.spiral.kink_degrees.begin(), r.spiral.kink_degrees.end());
+  const double turn = *std::max_element(r.spiral.crossing_turn_degrees.begin(), r.spiral.crossing_turn_degrees.end());
+  INFO("3D chord angle " << chords << ", turn within the surface " << turn);
+  CHECK(chords > 30);
+  CHECK(turn < 5);
+}

@@ -180,6 +180,10 @@ TEST_CASE("spiral: the T gets one connected curve from open end to open end", "[
   CHECK(s.length > 0);
   CHECK(s.spacing_cv < 0.5);
   REQUIRE(s.kink_degrees.size() == 2);
+  // Within the surface the curve crosses both interfaces almost straight (the lines' directions
+  // agree across each interface up to the parameterization's angle distortion there).
+  REQUIRE(s.crossing_turn_degrees.size() == 2);
+  for (double turn : s.crossing_turn_degrees) CHECK(turn < 10);
 }
 
 TEST_CASE("spiral: surface heights keep the windings apart where the parameter heights squeeze them", "[spiral]") {

@@ -102,6 +102,7 @@ json spiral_report(const Spiral& s) {
               {"spacing_cv", s.spacing_cv},
               {"passing", s.passing},
               {"kink_degrees", s.kink_degrees},
+              {"crossing_turn_degrees", s.crossing_turn_degrees},
               {"samples", s.points.size()},
               {"lines", s.lines.size()},
               {"heights", s.heights == SpiralHeights::surface ? "surface" : "parameter"}};

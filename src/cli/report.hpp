@@ -46,7 +46,7 @@ nlohmann::json holes_report(const std::vector<ClassifiedLoop>& loops);
 nlohmann::json param_report(const Parameterization& param);
 
 /// "spiral": length_mm, windings (per cylinder), spacing_mean_mm, spacing_cv, passing, kink_degrees,
-/// samples, lines, heights ("parameter" or "surface").
+/// crossing_turn_degrees, samples, lines, heights ("parameter" or "surface").
 nlohmann::json spiral_report(const Spiral& spiral);
 
 /// "ribbon", "unfold" and "zipper" sections of a whole run (see ARCHITECTURE.md).

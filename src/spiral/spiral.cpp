@@ -7,6 +7,8 @@
 #include <memory>
 #include <stdexcept>
 
+#include <Eigen/Geometry>
+
 #include "zipit/mesh/detail/stats.hpp"
 #include "zipit/mesh/error.hpp"
 #include "zipit/spiral/detail/curve_smoothing.hpp"
@@ -200,6 +202,8 @@ public:
     }
   }
 
+  const detail::UvLocator& locator(int cylinder) const { return *locators_[std::size_t(cylinder)]; }
+
   void sample(std::size_t li) {
     SpiralLine& ln = sp_.lines[li];
     const int c = ln.cylinder;
@@ -297,6 +301,62 @@ void measure_kinks(Spiral& sp) {
   }
 }
 
+// The line's unwrapped uv direction where it leaves its start (at_start) or reaches its end.
+Eigen::Vector2d line_direction(const SpiralLine& ln, bool at_start) {
+  const bool bent = !std::isnan(ln.bend.x());
+  const Eigen::Vector2d d = at_start ? (bent ? ln.bend : ln.end) - ln.start : ln.end - (bent ? ln.bend : ln.start);
+  return d.normalized();
+}
+
+// The 3D tangent of a line's direction `d` at uv `q` of chart `c` (the triangle's Jacobian
+// applied to d), and that triangle's unit normal. False where q is not in the domain.
+bool tangent_in_chart(const CylinderAtlas& atlas, const detail::UvLocator& locator, int c, const Eigen::Vector2d& q,
+                      const Eigen::Vector2d& d, Eigen::Vector3d& tangent, Eigen::Vector3d& normal) {
+  const auto where = locator.locate(q);
+  if (!where) return false;
+  const AtlasChart& chart = atlas.chart(c);
+  std::array<Eigen::Vector3d, 3> x;
+  std::array<Eigen::Vector2d, 3> u;
+  int k = 0;
+  for (Vertex v : CGAL::vertices_around_face(chart.mesh.halfedge(where->face), chart.mesh)) {
+    const Point_3& p = chart.mesh.point(v);
+    x[std::size_t(k)] = Eigen::Vector3d(p.x(), p.y(), p.z());
+    u[std::size_t(k)] = chart.uv[v.idx()];
+    ++k;
+  }
+  Eigen::Matrix<double, 3, 2> dx;
+  Eigen::Matrix2d du;
+  dx << x[1] - x[0], x[2] - x[0];
+  du << u[1] - u[0], u[2] - u[0];
+  if (!(std::abs(du.determinant()) > 0)) return false;
+  tangent = dx * du.inverse() * d;
+  normal = (x[1] - x[0]).cross(x[2] - x[0]);
+  return tangent.norm() > 0 && normal.norm() > 0 && (normal.normalize(), tangent.normalize(), true);
+}
+
+// The turn within the surface at every crossing (Spiral::crossing_turn_degrees): the tangents
+// just before and after the interface, the one after rotated by the hinge taking its
+// triangle's normal to the other's (for triangles sharing an edge, the rotation about it).
+void measure_crossing_turns(const CylinderAtlas& atlas, const LineSampler& sampler, Spiral& sp) {
+  for (std::size_t li = 1; li < sp.lines.size(); ++li) {
+    const SpiralLine& a = sp.lines[li - 1];
+    const SpiralLine& b = sp.lines[li];
+    if (a.cylinder == b.cylinder) continue;
+    const Eigen::Vector2d da = line_direction(a, false), db = line_direction(b, true);
+    // Just inside each domain, so each side's own triangle is found.
+    const double inside = 1e-3 * std::min(sp.grid_step[std::size_t(a.cylinder)], sp.grid_step[std::size_t(b.cylinder)]);
+    Eigen::Vector3d ta, na, tb, nb;
+    if (!tangent_in_chart(atlas, sampler.locator(a.cylinder), a.cylinder, a.end - inside * da, da, ta, na) ||
+        !tangent_in_chart(atlas, sampler.locator(b.cylinder), b.cylinder, b.start + inside * db, db, tb, nb)) {
+      sp.crossing_turn_degrees.push_back(std::nan(""));
+      continue;
+    }
+    const Eigen::Vector3d hinged = Eigen::Quaterniond::FromTwoVectors(nb, na) * tb;
+    const double cosine = std::clamp(ta.dot(hinged), -1.0, 1.0);
+    sp.crossing_turn_degrees.push_back(std::acos(cosine) * 180 / M_PI);
+  }
+}
+
 } // namespace
 
 bool Spiral::is_turn(std::size_t i) const {
@@ -329,6 +389,7 @@ Spiral make_spiral(const CylinderAtlas& atlas, const SpiralOptions& options) {
   sp.heights = options.heights;
   LineSampler sampler(atlas, options, sp);
   for (std::size_t li = 0; li < sp.lines.size(); ++li) sampler.sample(li);
+  measure_crossing_turns(atlas, sampler, sp);
   find_rulings(sp, n);
   if (options.smoothing_steps > 0) {
     detail::smooth_curve_on_surface(atlas, sp, options.smoothing_steps, sp.spacing_mean, options.smoothing_shift);

@@ -120,7 +120,15 @@ struct Spiral {
   std::vector<double> period;         ///< per cylinder: l_i
   std::vector<double> grid_step;      ///< per cylinder: x distance of sample columns
   double length = 0;                  ///< total length of the lines in 3D (the zipper)
-  std::vector<double> kink_degrees;   ///< per crossing: angle between the 3D tangents there
+  /// Per crossing: the angle between the 3D chords to the samples either side. It includes the
+  /// surface's own bending over one sample step and any crease crossed (a curve straight across
+  /// a cube's edge kinks by 90 degrees here), so it overstates what the flat ribbon shows.
+  std::vector<double> kink_degrees;
+  /// Per crossing: how far the curve turns within the surface there, degrees: the angle between
+  /// its tangents (the lines' uv directions mapped by each side's triangle) once the triangle
+  /// beyond the interface is hinged onto the one before it. What the flat outline turns by at
+  /// the crossing; 0 for a curve that crosses straight, crease or not.
+  std::vector<double> crossing_turn_degrees;
   double spacing_mean = 0, spacing_cv = 0; ///< over the rulings' 3D lengths
   SpiralHeights heights = SpiralHeights::parameter; ///< what the lines are straight in, as asked
   /// True when the segment from points[i] to points[i + 1] is a turn along an open loop.
