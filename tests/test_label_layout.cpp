@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <regex>
 #include <set>
@@ -9,6 +10,7 @@
 #include "zipit/mesh/mesh_io.hpp"
 #include "zipit/pipeline/pipeline.hpp"
 #include "zipit/plan/label_layout.hpp"
+#include "zipit/plan/sewability.hpp"
 #include "zipit/plan/sheet_furniture.hpp"
 
 using namespace zipit;
@@ -124,5 +126,30 @@ TEST_CASE("label layout: each sheet of the T has its title and a scale bar 100 m
     CHECK(svg.find("viewBox=\"0 0 600 400\"") != std::string::npos);
     CHECK(svg.find(">100 mm</text>") != std::string::npos);
     CHECK(svg.find("red: cut through") != std::string::npos); // the legend
+  }
+}
+
+TEST_CASE("sewability: every violation's position lies on its piece's cut outline, on its sheet", "[sewability]") {
+  // A bound no turn meets, so every zipper and open edge reports its tightest turns: the report's
+  // positions must be where the plan cuts (sheet mm, y up), not in some other frame.
+  const PipelineResult& run = t_run();
+  SewabilityBounds strict;
+  strict.min_turn_radius = 1e4;
+  const Sewability s = check_sewability(run.ribbon, run.layout, run.width_mm, strict);
+  REQUIRE(s.violations.size() >= run.layout.pieces.size());
+  for (const SewabilityViolation& v : s.violations) {
+    REQUIRE(v.sheet >= 1);
+    REQUIRE(v.sheet <= int(run.plan.sheets.size()));
+    double nearest = 1e300;
+    for (const PlanPath& path : run.plan.sheets[std::size_t(v.sheet - 1)].cut) {
+      for (std::size_t i = 0; i < path.points.size(); ++i) {
+        const Vector2d& a = path.points[i];
+        const Vector2d& b = path.points[(i + 1) % path.points.size()];
+        const double t = std::clamp((v.position - a).dot(b - a) / std::max((b - a).squaredNorm(), 1e-300), 0.0, 1.0);
+        nearest = std::min(nearest, (a + t * (b - a) - v.position).norm());
+      }
+    }
+    INFO(v.kind << " on P" << v.piece << ", sheet " << v.sheet << " at (" << v.position.transpose() << ")");
+    CHECK(nearest < 0.1);
   }
 }

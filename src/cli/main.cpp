@@ -431,7 +431,7 @@ void warn_unsewable(const zipit::Sewability& s) {
   for (const auto& [kind, n] : count) std::cerr << (first ? "" : ", ") << n << " " << kind, first = false;
   std::cerr << "), e.g. " << v.kind << " " << v.value << " mm < " << v.bound << " mm on P" << v.piece << ", sheet "
             << v.sheet << " at (" << std::lround(v.position.x()) << ", " << std::lround(v.position.y())
-            << ") mm; see report.json's sewability\n";
+            << ") mm from its lower left; see report.json's sewability\n";
 }
 
 int run_make(const zipit::cli::MakeArgs& a, const zipit::RepairOptions& repair) {
