@@ -126,8 +126,10 @@ struct Spiral {
   std::vector<double> kink_degrees;
   /// Per crossing: how far the curve turns within the surface there, degrees: the angle between
   /// its tangents (the lines' uv directions mapped by each side's triangle) once the triangle
-  /// beyond the interface is hinged onto the one before it. What the flat outline turns by at
-  /// the crossing; 0 for a curve that crosses straight, crease or not.
+  /// beyond the interface is hinged onto the one before it: the curve's own turn, however finely
+  /// it is sampled; 0 where the two sides' maps agree, crease or not. It comes from the maps'
+  /// different distortion either side (itemb: both triangles stretched 1.75 : 1, 55 degrees).
+  /// The flat outline's corners, which also depend on the sampling, are check_sewability()'s.
   std::vector<double> crossing_turn_degrees;
   double spacing_mean = 0, spacing_cv = 0; ///< over the rulings' 3D lengths
   SpiralHeights heights = SpiralHeights::parameter; ///< what the lines are straight in, as asked
