@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <regex>
+
 #include <CGAL/boost/graph/Euler_operations.h>
 
 #include "cli_support.hpp"
@@ -93,5 +95,30 @@ TEST_CASE("cli make: --fill-holes refuses a negative bound and a labels file, wi
   test::check_one_line_error(with_labels, "labels file");
   CHECK_FALSE(std::filesystem::exists(dir / "a"));
   CHECK_FALSE(std::filesystem::exists(dir / "b"));
+}
+#endif
+
+#ifdef ZIPIT_CLI_PATH
+TEST_CASE("cli make: a refusal on a mesh with holes names a --fill-holes bound, and that bound zips it",
+          "[fill_holes][cli]") {
+  // double-torus-3-holes: its handle cuts leave a cell partly on a hole's rim for every K; closed,
+  // the surface decomposes. The fix the refusal names must be one that works.
+  const std::filesystem::path mesh = test::cgal_mesh("double-torus-3-holes");
+  if (mesh.empty()) {
+    WARN("skipped: double-torus-3-holes.off not found in " << test::cgal_mesh_dir());
+    return;
+  }
+  test::ScratchDir dir;
+  const test::Run refused = test::zipit_cli("make " + test::quoted(mesh) + " --auto --quiet --out " + test::quoted(dir / "a"), dir);
+  REQUIRE(refused.exit_code == 2);
+  CHECK_FALSE(std::filesystem::exists(dir / "a"));
+  std::smatch bound;
+  REQUIRE(std::regex_search(refused.err, bound, std::regex("the mesh has 3 holes \\(.*\\): --fill-holes ([0-9]+) closes them all")));
+  const test::Run filled = test::zipit_cli("make " + test::quoted(mesh) + " --auto --quiet --no-viewer --fill-holes " +
+                                               bound[1].str() + " --out " + test::quoted(dir / "b"),
+                                           dir);
+  INFO(filled.err);
+  CHECK(filled.exit_code == 0);
+  CHECK(std::filesystem::exists(dir / "b" / "report.json"));
 }
 #endif

@@ -125,25 +125,29 @@ void simplify_stage(const PipelineOptions& o, PipelineResult& r) {
   r.simplified = simplify_mesh(r.mesh, target);
 }
 
-// A mesh riddled with holes (a damaged scan) needs a cylinder per hole: the refusal names the
-// intake step that closes them, with the sizes to choose its bound from.
-std::string many_holes_hint(const Mesh& mesh, const PipelineOptions& o) {
+// When the automatic decomposition fails on a mesh with holes, the refusal names the intake
+// step that closes them, with a bound that closes every one: a mesh riddled with holes (a
+// damaged scan) needs a cylinder per hole, and a hole beside a handle can leave a cell partly
+// on the open boundary (double-torus-3-holes), which a closed surface does not. `lengths` are
+// the holes' perimeters at intake, where --fill-holes measures them (remeshing changes them).
+std::string holes_hint(std::vector<double> lengths, const PipelineOptions& o) {
   constexpr std::size_t many = 8;
-  const std::vector<BoundaryLoop> loops = boundary_loops(mesh);
-  if (loops.size() < many) return "";
-  std::vector<double> lengths;
-  for (const BoundaryLoop& l : loops) lengths.push_back(l.length);
+  if (lengths.empty()) return "";
   std::sort(lengths.begin(), lengths.end());
   const auto mm = [](double x) { return std::to_string(std::lround(std::ceil(x))); };
-  return "; the mesh has " + std::to_string(loops.size()) + " holes (" + mm(lengths.front()) + " to " + mm(lengths.back()) +
-         " mm around, half of them under " + mm(lengths[lengths.size() / 2]) +
-         " mm), each needing a cylinder: " +
-         (o.fill_holes_mm > 0 ? "a --fill-holes larger than " + mm(o.fill_holes_mm) + " closes more of them"
-                              : "--fill-holes MM closes those at most MM mm around");
+  const std::size_t n = lengths.size();
+  std::string sizes = n == 1 ? "1 hole, " + mm(lengths.front()) + " mm around"
+                             : std::to_string(n) + " holes (" + mm(lengths.front()) + " to " + mm(lengths.back()) + " mm around";
+  if (n >= many) sizes += ", half of them under " + mm(lengths[n / 2]) + " mm), each needing a cylinder";
+  else if (n > 1) sizes += ")";
+  if (o.fill_holes_mm > 0) return "; the mesh has " + sizes + ": a --fill-holes larger than " + mm(o.fill_holes_mm) + " closes more of them";
+  return "; the mesh has " + sizes + ": --fill-holes " + mm(lengths.back()) + " closes " + (n == 1 ? "it" : "them all") +
+         " (if " + (n == 1 ? "it needs" : "they need") + " not stay open)" + (n >= many ? ", a smaller bound the smaller ones" : "");
 }
 
-// `auto_k` overrides o.auto_k (0: K from the shape).
-void decompose_stage(const PipelineOptions& o, int auto_k, PipelineResult& r) {
+// `auto_k` overrides o.auto_k (0: K from the shape); `hole_lengths` name --fill-holes's bound
+// if it fails.
+void decompose_stage(const PipelineOptions& o, int auto_k, const std::vector<double>& hole_lengths, PipelineResult& r) {
   SurfaceDecomposition s;
   if (o.labels.empty()) {
     AutoSurfaceOptions a;
@@ -154,7 +158,7 @@ void decompose_stage(const PipelineOptions& o, int auto_k, PipelineResult& r) {
     } catch (const OptionError&) {
       throw;
     } catch (const Error& e) {
-      throw Error(e.what() + many_holes_hint(r.mesh, o));
+      throw Error(e.what() + holes_hint(hole_lengths, o));
     }
   } else {
     s = decompose_surface(r.mesh, o.labels, o.cuts);
@@ -213,6 +217,8 @@ PipelineResult run_pipeline(const Mesh& input, const PipelineOptions& o) {
   PipelineResult r;
   scale_to_size(input, o.size_mm, r);
   if (o.fill_holes_mm > 0) r.filled_holes = fill_holes(r.mesh, o.fill_holes_mm);
+  std::vector<double> hole_lengths; // the holes still open, as --fill-holes measures them
+  for (const BoundaryLoop& l : boundary_loops(r.mesh)) hole_lengths.push_back(l.length);
   simplify_stage(o, r);
   const bool simplified = r.simplified.faces_after != r.simplified.faces_before;
   if (simplified) r.seconds["simplify"] = r.simplified.seconds;
@@ -251,7 +257,7 @@ PipelineResult run_pipeline(const Mesh& input, const PipelineOptions& o) {
     const Mesh undecomposed = may_retry ? r.mesh : Mesh();
     std::vector<std::string> retry_notes;
     for (int attempt = 0, k = std::max(0, o.auto_k);; ++attempt) {
-      if (!run(PipelineStage::decompose, "decomposition", [&] { decompose_stage(o, k, r); })) return;
+      if (!run(PipelineStage::decompose, "decomposition", [&] { decompose_stage(o, k, hole_lengths, r); })) return;
       r.decomposition_notes.insert(r.decomposition_notes.begin(), retry_notes.begin(), retry_notes.end());
       check_windings_work(r.decomposition, o.spiral, estimate.width_mm, o.limits);
       if (!run(PipelineStage::param, "param", [&] { param_stage(o, r); })) return;
