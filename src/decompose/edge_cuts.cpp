@@ -316,9 +316,13 @@ double cycle_length(const Mesh& m, const std::vector<double>& weight, const std:
   return length;
 }
 
-// The shortest non-contractible simple cycle of `surface` that avoids its border, as vertices of
-// `surface`; empty when none avoids it.
-std::vector<Vertex> shortest_handle_cycle(const Mesh& surface, const HandleCutOptions& options) {
+// Non-contractible simple cycles of `surface` that avoid its border, as vertices of `surface`,
+// shortest first (empty when none avoids it). Pass 0: on a small mesh the shortest of all, on a
+// large one the shortest through each of spread base points; pass 1: those base points' on a
+// small mesh, nothing more on a large one. Non-contractible is not
+// enough: a cycle around a waist between two handles separates the surface rather than opening
+// one (polygon_mesh), so the caller takes the first that opens a handle.
+std::vector<std::vector<Vertex>> handle_cycles(const Mesh& surface, const HandleCutOptions& options, int pass) {
   const ClosedMesh closed = close_boundaries(surface);
   const Mesh& m = closed.mesh;
   double total = 0;
@@ -335,29 +339,38 @@ std::vector<Vertex> shortest_handle_cycle(const Mesh& surface, const HandleCutOp
     for (std::size_t i = 0; i < path.length(); ++i) darts.push_back(path.get_ith_dart(i));
     return darts;
   };
-  std::vector<Vertex> best;
+  std::vector<std::pair<double, std::vector<Vertex>>> found;
+  auto keep = [&](std::vector<Vertex> cycle) {
+    if (cycle.empty()) return;
+    for (Vertex v : cycle) {
+      if (closed.near_border[v.idx()]) return;
+    }
+    std::vector<Vertex> key = cycle;
+    std::sort(key.begin(), key.end());
+    for (const auto& f : found) {
+      std::vector<Vertex> other = f.second;
+      std::sort(other.begin(), other.end());
+      if (other == key) return; // the same cycle from another base
+    }
+    const double length = cycle_length(m, weight, cycle);
+    found.emplace_back(length, std::move(cycle));
+  };
   // Every vertex as a base costs a Dijkstra each (minutes on the 2,775-vertex elephant); beyond
   // 16 times the base points, the farthest-point bases find the same short handles.
   const std::size_t exhaustive = std::min(options.exhaustive_vertices, 16 * options.base_points);
-  if (m.number_of_vertices() <= exhaustive) {
-    best = simple_cycle(m, topology, darts_of(topology.compute_shortest_non_contractible_cycle(wf)));
-  } else {
-    double best_length = std::numeric_limits<double>::infinity();
+  const bool small = m.number_of_vertices() <= exhaustive;
+  if (pass == 0 && small) {
+    keep(simple_cycle(m, topology, darts_of(topology.compute_shortest_non_contractible_cycle(wf))));
+  } else if (pass == 0 || small) {
     for (Vertex base : spread_vertices(m, closed.near_border, options.base_points)) {
       const SurfacePath path = topology.compute_shortest_non_contractible_cycle_with_base_point(m.halfedge(base), wf);
-      std::vector<Vertex> cycle = simple_cycle(m, topology, darts_of(path));
-      if (cycle.empty()) continue;
-      const double length = cycle_length(m, weight, cycle);
-      if (length < best_length) {
-        best_length = length;
-        best = std::move(cycle);
-      }
+      keep(simple_cycle(m, topology, darts_of(path)));
     }
   }
-  for (Vertex v : best) {
-    if (closed.near_border[v.idx()]) return {};
-  }
-  return best;
+  std::stable_sort(found.begin(), found.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::vector<std::vector<Vertex>> out;
+  for (auto& f : found) out.push_back(std::move(f.second));
+  return out;
 }
 
 } // namespace
@@ -373,19 +386,31 @@ std::vector<EdgeCut> find_handle_cuts(const Mesh& mesh, const HandleCutOptions& 
   for (Vertex v : mesh.vertices()) current.input_vertex.push_back(v);
   for (int g = topo.genus; g > 0; --g) {
     const std::string name = "handle cut " + std::to_string(cuts.size() + 1);
-    const std::vector<Vertex> cycle = shortest_handle_cycle(current.mesh, options);
     const std::string refuse = "the surface has genus " + std::to_string(topo.genus) + " and " + name +
                                " could not be found automatically: ";
     const std::string fix = "; cut its handles with `cut` lines in a labels file";
-    if (cycle.empty()) throw Error(refuse + "no short cycle around the handle stays off the mesh's border" + fix);
+    // The shortest cycle that opens a handle: one that leaves the surface connected, a genus less.
+    std::vector<Vertex> cycle;
+    CutSurface next;
+    bool tried = false;
+    for (int pass : {0, 1}) {
+      for (std::vector<Vertex>& candidate : handle_cycles(current.mesh, options, pass)) {
+        tried = true;
+        CutSurface opened = cut_along(current.mesh, {EdgeCut{candidate, 0, name}});
+        const TopologySummary after = topology_summary(opened.mesh);
+        if (after.components == 1 && after.genus == g - 1) {
+          cycle = std::move(candidate);
+          next = std::move(opened);
+          break;
+        }
+      }
+      if (!cycle.empty()) break;
+    }
+    if (cycle.empty() && !tried) throw Error(refuse + "no short cycle around the handle stays off the mesh's border" + fix);
+    if (cycle.empty()) throw Error(refuse + "every short cycle found separates the surface instead of opening a handle" + fix);
     EdgeCut cut;
     cut.origin = name;
     for (Vertex v : cycle) cut.vertices.push_back(current.input_vertex[v.idx()]);
-    CutSurface next = cut_along(current.mesh, {EdgeCut{cycle, 0, name}});
-    const TopologySummary after = topology_summary(next.mesh);
-    if (after.components != 1 || after.genus != g - 1) {
-      throw Error(refuse + "the shortest cycle separates the surface instead of opening a handle" + fix);
-    }
     for (Vertex& v : next.input_vertex) v = current.input_vertex[v.idx()];
     current = std::move(next);
     cuts.push_back(std::move(cut));
