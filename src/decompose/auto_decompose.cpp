@@ -559,8 +559,10 @@ AutoDecomposition auto_decompose(const Mesh& mesh, int k, const AutoDecomposeOpt
   // wide body before every limb has its hole (cow: the back before the fourth hoof), and a limb
   // without a hole folds the spiral back on itself at its end. The tips are the peaks of the
   // distance from where sampling starts; only when they run out do plain farthest points follow.
+  // The tips that stand out (shape_tips(), those shape_extremities() counts) come first, then
+  // the other peaks at least tip_prominence persistent, then plain farthest points.
   std::vector<Vertex> tips;
-  std::vector<char> taken;
+  std::vector<char> taken, standing_out;
   bool tips_found = false;
   const double scale = std::sqrt(CGAL::Polygon_mesh_processing::area(mesh));
   for (int j = 0; j < picks; ++j) {
@@ -570,14 +572,29 @@ AutoDecomposition auto_decompose(const Mesh& mesh, int k, const AutoDecomposeOpt
     } else {
       const std::vector<double> d = geodesics.from(all_sources);
       if (!tips_found) { // from the first distance: the boundaries', or the first hole's
-        tips = prominent_peaks(mesh, d, options.tip_prominence * scale);
+        std::vector<std::vector<double>> per_boundary;
+        if (b >= 2 && j == 0) {
+          for (const BoundaryLoop& loop : border) per_boundary.push_back(geodesics.from(loop.vertices));
+        }
+        tips = shape_tips(mesh, d, per_boundary, options.tips);
+        standing_out.assign(tips.size(), 1);
+        for (Vertex p : prominent_peaks(mesh, d, options.tip_prominence * scale)) {
+          if (std::find(tips.begin(), tips.end(), p) == tips.end()) {
+            tips.push_back(p);
+            standing_out.push_back(0);
+          }
+        }
         taken.assign(tips.size(), 0);
         tips_found = true;
       }
       int best = -1;
-      for (int t = 0; t < int(tips.size()); ++t) {
-        if (!taken[std::size_t(t)] && d[tips[std::size_t(t)].idx()] > 0 &&
-            (best < 0 || d[tips[std::size_t(t)].idx()] > d[tips[std::size_t(best)].idx()])) best = t;
+      for (char first : {1, 0}) {
+        for (int t = 0; t < int(tips.size()); ++t) {
+          const std::size_t i = std::size_t(t);
+          if (standing_out[i] == first && !taken[i] && d[tips[i].idx()] > 0 &&
+              (best < 0 || d[tips[i].idx()] > d[tips[std::size_t(best)].idx()])) best = t;
+        }
+        if (best >= 0) break;
       }
       if (best >= 0) taken[std::size_t(best)] = 1;
       v = best >= 0 ? tips[std::size_t(best)] : argmax(d);

@@ -14,14 +14,23 @@
 namespace zipit {
 namespace {
 
-std::vector<double> geodesic_distance(const Mesh& mesh, const std::vector<Vertex>& sources) {
-  CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<Mesh, CGAL::Heat_method_3::Intrinsic_Delaunay> heat(mesh);
-  heat.add_sources(sources);
-  std::vector<double> d(mesh.number_of_vertices(), 0.0);
-  auto map = boost::make_iterator_property_map(d.begin(), get(boost::vertex_index, mesh));
-  heat.estimate_geodesic_distances(map);
-  return d;
-}
+// Geodesic distances from sets of sources, one factorization for them all.
+class Geodesics {
+public:
+  explicit Geodesics(const Mesh& mesh) : mesh_(mesh), heat_(mesh) {}
+  std::vector<double> from(const std::vector<Vertex>& sources) {
+    heat_.clear_sources();
+    heat_.add_sources(sources);
+    std::vector<double> d(mesh_.number_of_vertices(), 0.0);
+    auto map = boost::make_iterator_property_map(d.begin(), get(boost::vertex_index, mesh_));
+    heat_.estimate_geodesic_distances(map);
+    return d;
+  }
+
+private:
+  const Mesh& mesh_;
+  CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<Mesh, CGAL::Heat_method_3::Intrinsic_Delaunay> heat_;
+};
 
 struct UnionFind {
   std::vector<std::size_t> parent;
@@ -34,20 +43,29 @@ struct UnionFind {
 
 } // namespace
 
-std::vector<Vertex> prominent_peaks(const Mesh& mesh, const std::vector<double>& f, double min_persistence) {
+std::vector<PersistentPeak> persistent_peaks(const Mesh& mesh, const std::vector<double>& f, double min_persistence) {
   // 0-dimensional persistence of the superlevel sets: vertices join in decreasing f; where two
   // hills meet, the lower one dies, with persistence its peak minus f here.
   const std::size_t n = f.size();
+  std::vector<double> vertex_area(n, 0.0);
+  for (Face face : mesh.faces()) {
+    const double a = CGAL::to_double(CGAL::Polygon_mesh_processing::face_area(face, mesh));
+    for (Vertex v : CGAL::vertices_around_face(mesh.halfedge(face), mesh)) {
+      if (v.idx() < n) vertex_area[v.idx()] += a / 3;
+    }
+  }
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return f[a] > f[b] || (f[a] == f[b] && a < b); });
   UnionFind sets(n);
   std::vector<std::size_t> peak(n); // per hill's root: the vertex at its top
+  std::vector<double> area(n, 0.0); // per hill's root: the area of its vertices
   std::vector<char> added(n, 0);
-  std::vector<std::pair<double, std::size_t>> found; // persistence, peak
+  std::vector<PersistentPeak> found;
   for (std::size_t u : order) {
     added[u] = 1;
     peak[u] = u;
+    area[u] = vertex_area[u];
     const Vertex vu(static_cast<Mesh::size_type>(u));
     if (mesh.is_isolated(vu)) continue;
     for (Vertex w : CGAL::vertices_around_target(mesh.halfedge(vu), mesh)) {
@@ -56,15 +74,63 @@ std::vector<Vertex> prominent_peaks(const Mesh& mesh, const std::vector<double>&
       if (a == b) continue;
       if (f[peak[a]] > f[peak[b]] || (f[peak[a]] == f[peak[b]] && peak[a] < peak[b])) std::swap(a, b);
       // a: the lower hill, which dies here
-      if (f[peak[a]] - f[u] >= min_persistence) found.emplace_back(f[peak[a]] - f[u], peak[a]);
+      if (f[peak[a]] - f[u] >= min_persistence) {
+        found.push_back({Vertex(static_cast<Mesh::size_type>(peak[a])), f[peak[a]] - f[u], area[a]});
+      }
       sets.parent[a] = b;
+      area[b] += area[a];
     }
   }
-  if (n > 0) found.emplace_back(HUGE_VAL, order.front()); // the highest hill never dies
-  std::sort(found.begin(), found.end(), [](const auto& x, const auto& y) { return x.first > y.first || (x.first == y.first && x.second < y.second); });
+  if (n > 0) { // the highest hill never dies
+    const double total = std::accumulate(vertex_area.begin(), vertex_area.end(), 0.0);
+    found.push_back({Vertex(static_cast<Mesh::size_type>(order.front())), HUGE_VAL, total});
+  }
+  std::sort(found.begin(), found.end(), [](const PersistentPeak& x, const PersistentPeak& y) {
+    return x.persistence > y.persistence || (x.persistence == y.persistence && x.vertex < y.vertex);
+  });
+  return found;
+}
+
+std::vector<Vertex> prominent_peaks(const Mesh& mesh, const std::vector<double>& f, double min_persistence) {
   std::vector<Vertex> out;
-  for (const auto& [persistence, v] : found) out.emplace_back(static_cast<Mesh::size_type>(v));
+  for (const PersistentPeak& p : persistent_peaks(mesh, f, min_persistence)) out.push_back(p.vertex);
   return out;
+}
+
+std::vector<Vertex> shape_tips(const Mesh& mesh, const std::vector<double>& d,
+                               const std::vector<std::vector<double>>& per_boundary,
+                               const ShapeExtremityOptions& options) {
+  const double scale = std::sqrt(CGAL::to_double(CGAL::Polygon_mesh_processing::area(mesh)));
+  const double floor = std::min(options.min_prominence, options.min_local_prominence) * scale;
+  // Where the cells of two boundaries meet: the distance from the nearest boundary alone climbs
+  // on from the peak (greedily, vertex to higher neighbour) by at least the floor.
+  auto meeting = [&](Vertex v) {
+    if (per_boundary.size() < 2) return false;
+    std::size_t j = 0;
+    for (std::size_t i = 1; i < per_boundary.size(); ++i) {
+      if (per_boundary[i][v.idx()] < per_boundary[j][v.idx()]) j = i;
+    }
+    const std::vector<double>& dj = per_boundary[j];
+    const double start = dj[v.idx()];
+    for (Vertex at = v;;) {
+      Vertex up = at;
+      for (Vertex w : CGAL::vertices_around_target(mesh.halfedge(at), mesh)) {
+        if (dj[w.idx()] > dj[up.idx()]) up = w;
+      }
+      if (up == at) return false;
+      if (dj[up.idx()] - start >= floor) return true;
+      at = up;
+    }
+  };
+  std::vector<Vertex> tips;
+  for (const PersistentPeak& p : persistent_peaks(mesh, d, floor)) {
+    const bool stands_out = p.persistence >= options.min_prominence * scale ||
+                            (p.persistence >= options.min_local_prominence * scale &&
+                             p.persistence >= options.min_elongation * std::sqrt(p.hill_area) &&
+                             p.hill_area >= options.min_hill_area * scale * scale);
+    if (stands_out && !meeting(p.vertex)) tips.push_back(p.vertex);
+  }
+  return tips;
 }
 
 ShapeExtremities shape_extremities(const Mesh& mesh, const ShapeExtremityOptions& options) {
@@ -72,8 +138,13 @@ ShapeExtremities shape_extremities(const Mesh& mesh, const ShapeExtremityOptions
   ShapeExtremities result;
   const std::vector<BoundaryLoop> border = boundary_loops(mesh);
   result.boundaries = int(border.size());
+  Geodesics geodesics(mesh);
   std::vector<Vertex> sources;
-  for (const BoundaryLoop& loop : border) sources.insert(sources.end(), loop.vertices.begin(), loop.vertices.end());
+  std::vector<std::vector<double>> per_boundary;
+  for (const BoundaryLoop& loop : border) {
+    sources.insert(sources.end(), loop.vertices.begin(), loop.vertices.end());
+    if (border.size() >= 2) per_boundary.push_back(geodesics.from(loop.vertices));
+  }
   if (sources.empty()) {
     Vector_3 sum(0, 0, 0);
     for (Vertex v : mesh.vertices()) sum = sum + (mesh.point(v) - CGAL::ORIGIN);
@@ -84,12 +155,11 @@ ShapeExtremities shape_extremities(const Mesh& mesh, const ShapeExtremityOptions
     }
     sources.push_back(far);
   }
-  const std::vector<double> d = geodesic_distance(mesh, sources);
-  const double scale = std::sqrt(CGAL::to_double(CGAL::Polygon_mesh_processing::area(mesh)));
-  const int maxima = int(prominent_peaks(mesh, d, options.min_prominence * scale).size());
-  // Closed: the source is a tip too. With boundaries, the highest hill is where the cells of the
-  // boundaries meet (the middle of a tube, the far side of a cut torus), not a limb.
-  result.tips = border.empty() ? maxima + 1 : maxima - 1;
+  const std::vector<double> d = geodesics.from(sources);
+  const int tips = int(shape_tips(mesh, d, per_boundary, options).size());
+  // Closed: the source is a tip too. One boundary and one tip: the far end of a single tube.
+  if (border.empty()) result.tips = tips + 1;
+  else result.tips = border.size() == 1 && tips == 1 ? 0 : tips;
   return result;
 }
 

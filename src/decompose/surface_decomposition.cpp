@@ -54,7 +54,26 @@ SurfaceDecomposition auto_decompose_surface(const Mesh& mesh, const AutoSurfaceO
                       std::to_string(boundaries) + " open boundaries needs its own cylinder");
     k = boundaries;
   }
-  AutoDecomposition a = auto_decompose(surface, k, options.decompose);
+  AutoDecomposeOptions decompose_options = options.decompose;
+  decompose_options.tips = options.extremities; // the tips counted get the holes first
+  AutoDecomposition a;
+  const int wanted = k;
+  for (;;) {
+    try {
+      a = auto_decompose(surface, k, decompose_options);
+      break;
+    } catch (const Error&) {
+      // K from the shape is an estimate: where its cells cannot be repaired into cylinders (a
+      // cell ringed by the small cells of many nearby tips), the last tip picked (the nearest
+      // to the other holes) goes without a hole of its own, one at a time.
+      if (options.k != 0 || k <= std::max(1, boundaries)) throw;
+      --k;
+    }
+  }
+  if (k < wanted) {
+    s.notes.push_back("k = " + std::to_string(wanted) + " cylinders could not be repaired into cylinders; used k = " +
+                      std::to_string(k));
+  }
   s.labels = std::move(a.labels);
   s.decomposition = std::move(a.decomposition);
   s.k = k;

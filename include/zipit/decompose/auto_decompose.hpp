@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "zipit/decompose/decomposition.hpp"
+#include "zipit/decompose/shape_extremities.hpp"
 #include "zipit/mesh/mesh.hpp"
 
 namespace zipit {
@@ -22,10 +23,13 @@ struct AutoDecomposeOptions {
   /// Geodesic radius of each punched hole as a fraction of sqrt(surface area). The hole always
   /// removes at least the faces around one vertex.
   double hole_radius = 0.02;
-  /// Extremities are picked farthest first among the tips: peaks of the geodesic distance from
-  /// the first extremity (or the boundaries) at least this persistent, over sqrt(surface area)
-  /// (prominent_peaks()); plain farthest points only once every tip has a hole.
+  /// Extremities are picked farthest first among the tips: first those that stand out as
+  /// `tips` says (shape_tips() of the geodesic distance from the first extremity, or from the
+  /// boundaries: the tips shape_extremities() counts), then the other peaks of that distance at
+  /// least this persistent, over sqrt(surface area) (prominent_peaks()); plain farthest points
+  /// only once every tip has a hole.
   double tip_prominence = 0.05;
+  ShapeExtremityOptions tips; ///< which tips stand out (auto_decompose_surface() passes its own)
   /// Repair passes before giving up with an error.
   int max_repair_rounds = 64;
 };
