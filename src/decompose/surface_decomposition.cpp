@@ -71,7 +71,7 @@ SurfaceDecomposition auto_decompose_surface(const Mesh& mesh, const AutoSurfaceO
     }
   }
   if (k < wanted) {
-    s.notes.push_back("k = " + std::to_string(wanted) + " cylinders could not be repaired into cylinders; used k = " +
+    s.notes.push_back("the cells of k = " + std::to_string(wanted) + " could not be repaired into cylinders; used k = " +
                       std::to_string(k));
   }
   s.labels = std::move(a.labels);
