@@ -154,7 +154,7 @@ TEST_CASE("shape_extremities: four short legs under a long body are tips, each w
   CHECK(shape_extremities(with_limbs(make_capsule({1.0, body, 48}), bumps, lo + 1, hi - 1)).tips == 2);
 }
 
-TEST_CASE("shape_extremities: on a tube a limb higher than its middle is a tip; the middle, where the ends' cells meet, is not",
+TEST_CASE("shape_extremities: a limb higher than a tube's middle is a tip but the middle where the ends' cells meet is not",
           "[auto_decompose]") {
   // The distance from the two open ends peaks at the limb's tip, above the middle ring. Counting
   // every peak but the highest (as if the highest were always where the ends' cells meet) left
