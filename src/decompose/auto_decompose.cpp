@@ -6,10 +6,9 @@
 #include <queue>
 #include <set>
 
-#include <CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
-#include <boost/property_map/property_map.hpp>
 
+#include "zipit/decompose/detail/geodesics.hpp"
 #include "zipit/decompose/detail/region_boundary.hpp"
 #include "zipit/decompose/shape_extremities.hpp"
 #include "zipit/mesh/error.hpp"
@@ -20,24 +19,7 @@ namespace {
 
 constexpr int removed = -1;
 
-// Geodesic distance from a set of source vertices: CGAL's heat method on an intrinsic Delaunay
-// triangulation (robust on poor triangles); the factorization is computed once and reused.
-class Geodesics {
-public:
-  explicit Geodesics(const Mesh& mesh) : mesh_(mesh), heat_(mesh) {}
-  std::vector<double> from(const std::vector<Vertex>& sources) {
-    heat_.clear_sources();
-    heat_.add_sources(sources);
-    std::vector<double> d(mesh_.number_of_vertices(), 0.0);
-    auto map = boost::make_iterator_property_map(d.begin(), get(boost::vertex_index, mesh_));
-    heat_.estimate_geodesic_distances(map);
-    return d;
-  }
-
-private:
-  const Mesh& mesh_;
-  CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<Mesh, CGAL::Heat_method_3::Intrinsic_Delaunay> heat_;
-};
+using detail::Geodesics;
 
 Vertex argmax(const std::vector<double>& d) {
   return Vertex(static_cast<Mesh::size_type>(std::max_element(d.begin(), d.end()) - d.begin()));

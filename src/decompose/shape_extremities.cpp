@@ -4,33 +4,16 @@
 #include <cmath>
 #include <numeric>
 
-#include <CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
-#include <boost/property_map/property_map.hpp>
 
+#include "zipit/decompose/detail/geodesics.hpp"
 #include "zipit/mesh/error.hpp"
 #include "zipit/mesh/topology.hpp"
 
 namespace zipit {
 namespace {
 
-// Geodesic distances from sets of sources, one factorization for them all.
-class Geodesics {
-public:
-  explicit Geodesics(const Mesh& mesh) : mesh_(mesh), heat_(mesh) {}
-  std::vector<double> from(const std::vector<Vertex>& sources) {
-    heat_.clear_sources();
-    heat_.add_sources(sources);
-    std::vector<double> d(mesh_.number_of_vertices(), 0.0);
-    auto map = boost::make_iterator_property_map(d.begin(), get(boost::vertex_index, mesh_));
-    heat_.estimate_geodesic_distances(map);
-    return d;
-  }
-
-private:
-  const Mesh& mesh_;
-  CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<Mesh, CGAL::Heat_method_3::Intrinsic_Delaunay> heat_;
-};
+using detail::Geodesics;
 
 struct UnionFind {
   std::vector<std::size_t> parent;
