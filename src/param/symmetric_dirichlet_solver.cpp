@@ -238,10 +238,11 @@ void SymmetricDirichletSolver::build_vertex_map() {
   own_column_.assign(std::size_t(Nr.rows()), -1);
   for (Eigen::Index x = 0; x < Nr.rows(); ++x) {
     const int b = Nr.outerIndexPtr()[x];
+    // A coordinate the constraints fix has an empty row (its inner index would be the next
+    // row's, or past the end on the last row).
+    if (Nr.outerIndexPtr()[x + 1] - b != 1) continue;
     const int column = Nr.innerIndexPtr()[b];
-    if (Nr.outerIndexPtr()[x + 1] - b == 1 && Nr.valuePtr()[b] == 1.0 && uses[std::size_t(column)] == 1) {
-      own_column_[std::size_t(x)] = column;
-    }
+    if (Nr.valuePtr()[b] == 1.0 && uses[std::size_t(column)] == 1) own_column_[std::size_t(x)] = column;
   }
   const std::size_t nv = std::size_t(Nr.rows() / 2);
   vertex_first_.assign(nv + 1, 0);
