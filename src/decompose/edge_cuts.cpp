@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <queue>
+#include <set>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -316,13 +318,14 @@ double cycle_length(const Mesh& m, const std::vector<double>& weight, const std:
   return length;
 }
 
-// Non-contractible simple cycles of `surface` that avoid its border, as vertices of `surface`,
-// shortest first (empty when none avoids it). Pass 0: on a small mesh the shortest of all, on a
-// large one the shortest through each of spread base points; pass 1: those base points' on a
-// small mesh, nothing more on a large one. Non-contractible is not
-// enough: a cycle around a waist between two handles separates the surface rather than opening
-// one (polygon_mesh), so the caller takes the first that opens a handle.
-std::vector<std::vector<Vertex>> handle_cycles(const Mesh& surface, const HandleCutOptions& options, int pass) {
+// The shortest non-contractible simple cycle of `surface` that avoids its border and for which
+// `opens` holds, as vertices of `surface`; empty when none does. `candidates` counts the cycles
+// offered to `opens`. Non-contractible is not enough: a cycle around a waist between two handles
+// separates the surface rather than opening one (polygon_mesh). On a small mesh the shortest of
+// all is offered first; then, or at once on a large mesh, the shortest through each of spread
+// base points, shortest first.
+std::vector<Vertex> shortest_opening_cycle(const Mesh& surface, const HandleCutOptions& options,
+                                           const std::function<bool(const std::vector<Vertex>&)>& opens, int& candidates) {
   const ClosedMesh closed = close_boundaries(surface);
   const Mesh& m = closed.mesh;
   double total = 0;
@@ -339,38 +342,35 @@ std::vector<std::vector<Vertex>> handle_cycles(const Mesh& surface, const Handle
     for (std::size_t i = 0; i < path.length(); ++i) darts.push_back(path.get_ith_dart(i));
     return darts;
   };
-  std::vector<std::pair<double, std::vector<Vertex>>> found;
-  auto keep = [&](std::vector<Vertex> cycle) {
-    if (cycle.empty()) return;
+  std::set<std::vector<Vertex>> seen; // each cycle's sorted vertices: offered once
+  auto fresh = [&](const std::vector<Vertex>& cycle) {
+    if (cycle.empty()) return false;
     for (Vertex v : cycle) {
-      if (closed.near_border[v.idx()]) return;
+      if (closed.near_border[v.idx()]) return false;
     }
     std::vector<Vertex> key = cycle;
     std::sort(key.begin(), key.end());
-    for (const auto& f : found) {
-      std::vector<Vertex> other = f.second;
-      std::sort(other.begin(), other.end());
-      if (other == key) return; // the same cycle from another base
-    }
-    const double length = cycle_length(m, weight, cycle);
-    found.emplace_back(length, std::move(cycle));
+    return seen.insert(std::move(key)).second;
   };
+  auto offer = [&](const std::vector<Vertex>& cycle) { return ++candidates, opens(cycle); };
   // Every vertex as a base costs a Dijkstra each (minutes on the 2,775-vertex elephant); beyond
   // 16 times the base points, the farthest-point bases find the same short handles.
   const std::size_t exhaustive = std::min(options.exhaustive_vertices, 16 * options.base_points);
-  const bool small = m.number_of_vertices() <= exhaustive;
-  if (pass == 0 && small) {
-    keep(simple_cycle(m, topology, darts_of(topology.compute_shortest_non_contractible_cycle(wf))));
-  } else if (pass == 0 || small) {
-    for (Vertex base : spread_vertices(m, closed.near_border, options.base_points)) {
-      const SurfacePath path = topology.compute_shortest_non_contractible_cycle_with_base_point(m.halfedge(base), wf);
-      keep(simple_cycle(m, topology, darts_of(path)));
-    }
+  if (m.number_of_vertices() <= exhaustive) {
+    std::vector<Vertex> shortest = simple_cycle(m, topology, darts_of(topology.compute_shortest_non_contractible_cycle(wf)));
+    if (fresh(shortest) && offer(shortest)) return shortest;
+  }
+  std::vector<std::pair<double, std::vector<Vertex>>> found;
+  for (Vertex base : spread_vertices(m, closed.near_border, options.base_points)) {
+    const SurfacePath path = topology.compute_shortest_non_contractible_cycle_with_base_point(m.halfedge(base), wf);
+    std::vector<Vertex> cycle = simple_cycle(m, topology, darts_of(path));
+    if (fresh(cycle)) found.emplace_back(cycle_length(m, weight, cycle), std::move(cycle));
   }
   std::stable_sort(found.begin(), found.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-  std::vector<std::vector<Vertex>> out;
-  for (auto& f : found) out.push_back(std::move(f.second));
-  return out;
+  for (auto& [length, cycle] : found) {
+    if (offer(cycle)) return std::move(cycle);
+  }
+  return {};
 }
 
 } // namespace
@@ -390,23 +390,17 @@ std::vector<EdgeCut> find_handle_cuts(const Mesh& mesh, const HandleCutOptions& 
                                " could not be found automatically: ";
     const std::string fix = "; cut its handles with `cut` lines in a labels file";
     // The shortest cycle that opens a handle: one that leaves the surface connected, a genus less.
-    std::vector<Vertex> cycle;
     CutSurface next;
-    bool tried = false;
-    for (int pass : {0, 1}) {
-      for (std::vector<Vertex>& candidate : handle_cycles(current.mesh, options, pass)) {
-        tried = true;
-        CutSurface opened = cut_along(current.mesh, {EdgeCut{candidate, 0, name}});
-        const TopologySummary after = topology_summary(opened.mesh);
-        if (after.components == 1 && after.genus == g - 1) {
-          cycle = std::move(candidate);
-          next = std::move(opened);
-          break;
-        }
-      }
-      if (!cycle.empty()) break;
-    }
-    if (cycle.empty() && !tried) throw Error(refuse + "no short cycle around the handle stays off the mesh's border" + fix);
+    auto opens = [&](const std::vector<Vertex>& candidate) {
+      CutSurface opened = cut_along(current.mesh, {EdgeCut{candidate, 0, name}});
+      const TopologySummary after = topology_summary(opened.mesh);
+      if (after.components != 1 || after.genus != g - 1) return false;
+      next = std::move(opened);
+      return true;
+    };
+    int candidates = 0;
+    const std::vector<Vertex> cycle = shortest_opening_cycle(current.mesh, options, opens, candidates);
+    if (candidates == 0) throw Error(refuse + "no short cycle around the handle stays off the mesh's border" + fix);
     if (cycle.empty()) throw Error(refuse + "every short cycle found separates the surface instead of opening a handle" + fix);
     EdgeCut cut;
     cut.origin = name;

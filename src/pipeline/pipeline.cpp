@@ -217,8 +217,10 @@ PipelineResult run_pipeline(const Mesh& input, const PipelineOptions& o) {
   PipelineResult r;
   scale_to_size(input, o.size_mm, r);
   if (o.fill_holes_mm > 0) r.filled_holes = fill_holes(r.mesh, o.fill_holes_mm);
-  std::vector<double> hole_lengths; // the holes still open, as --fill-holes measures them
-  for (const BoundaryLoop& l : boundary_loops(r.mesh)) hole_lengths.push_back(l.length);
+  std::vector<double> hole_lengths; // the holes still open, as --fill-holes measures them (for --auto's refusals)
+  if (o.labels.empty()) {
+    for (const BoundaryLoop& l : boundary_loops(r.mesh)) hole_lengths.push_back(l.length);
+  }
   simplify_stage(o, r);
   const bool simplified = r.simplified.faces_after != r.simplified.faces_before;
   if (simplified) r.seconds["simplify"] = r.simplified.seconds;

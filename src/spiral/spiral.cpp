@@ -331,7 +331,10 @@ bool tangent_in_chart(const CylinderAtlas& atlas, const detail::UvLocator& locat
   if (!(std::abs(du.determinant()) > 0)) return false;
   tangent = dx * du.inverse() * d;
   normal = (x[1] - x[0]).cross(x[2] - x[0]);
-  return tangent.norm() > 0 && normal.norm() > 0 && (normal.normalize(), tangent.normalize(), true);
+  if (!(tangent.norm() > 0 && normal.norm() > 0)) return false;
+  tangent.normalize();
+  normal.normalize();
+  return true;
 }
 
 // The turn within the surface at every crossing (Spiral::crossing_turn_degrees): the tangents
