@@ -10,6 +10,7 @@
 #include "zipit/mesh/shapes.hpp"
 #include "zipit/param/cylinder_atlas_from_param.hpp"
 #include "zipit/param/parameterization.hpp"
+#include "zipit/plan/sewability.hpp"
 #include "zipit/spiral/detail/curve_smoothing.hpp"
 #include "zipit/spiral/spiral.hpp"
 
@@ -24,7 +25,7 @@ struct Helix {
   Spiral spiral;
 };
 
-Helix helix(int smoothing_steps) {
+Helix helix(int smoothing_steps, double sample_spacing = 0.1) {
   Helix h;
   const Mesh mesh = make_tube(h.tube);
   const Decomposition d = decompose(mesh, std::vector<int>(mesh.number_of_faces(), 0));
@@ -33,7 +34,7 @@ Helix helix(int smoothing_steps) {
   h.atlas = cylinder_atlas_from_param(mesh, d, parameterize(mesh, d, po));
   SpiralOptions so;
   so.windings = {5};
-  so.sample_spacing = 0.1;
+  so.sample_spacing = sample_spacing;
   so.smoothing_steps = smoothing_steps;
   h.spiral = make_spiral(h.atlas, so);
   return h;
@@ -50,6 +51,24 @@ double tangent_turn(const Spiral& s, std::size_t i) {
 }
 
 double spacing_of(const Spiral& s) { return s.spacing_mean; }
+
+// Samples first..last of a curve on the tube of `radius`, developed into the plane (arc around
+// the axis, height): lengths and in-surface turns as on the surface.
+std::vector<Eigen::Vector2d> developed(const Spiral& s, std::size_t first, std::size_t last, double radius) {
+  std::vector<Eigen::Vector2d> out;
+  double around = 0;
+  for (std::size_t i = first; i <= last; ++i) {
+    const Eigen::Vector3d& p = s.points[i].position;
+    if (i > first) {
+      const Eigen::Vector3d& q = s.points[i - 1].position;
+      around += std::remainder(std::atan2(p.y(), p.x()) - std::atan2(q.y(), q.x()), 2 * 3.14159265358979323846);
+    }
+    out.emplace_back(radius * around, p.z());
+  }
+  return out;
+}
+
+double tightest(const std::vector<double>& radii) { return *std::min_element(radii.begin(), radii.end()); }
 
 } // namespace
 
@@ -83,6 +102,28 @@ TEST_CASE("curve smoothing: a kink pushed into a helix is smoothed out on the su
   CHECK(s.points.back().position == kinked.points.back().position);
   // Far from the kink the curve is untouched (smoothing acts only near kinks).
   CHECK(s.points[k / 2].position == kinked.points[k / 2].position);
+}
+
+
+TEST_CASE("curve smoothing: corners on a densely sampled curve open up to a zipper's turn radius", "[spiral]") {
+  // Near a tip the windings crowd and samples come a small fraction of a width apart; a kink
+  // there is a corner over one sample, which neighbour averaging would round over one or two.
+  Helix h = helix(0, 0.01);
+  Spiral& s = h.spiral;
+  const double spacing = spacing_of(s), step = (s.points[1].position - s.points[0].position).norm();
+  REQUIRE(step < 0.02 * spacing);
+  // A tent across the curve, 20 samples up and down at 10 degrees: corners of 10, 20, 10 degrees.
+  const std::size_t k = s.points.size() / 2, m = 20;
+  const double rise = step * std::tan(10 * 3.14159265358979323846 / 180);
+  for (std::size_t i = k - m; i <= k + m; ++i) {
+    s.points[i].position.z() += rise * double(m - (i > k ? i - k : k - i));
+  }
+  const double window = 0.5 * step, bound = 0.25 * spacing; // the sewability bound is 0.25 width
+  const double before = tightest(turn_radii(developed(s, k - 3 * m, k + 3 * m, h.tube.radius), window, 0));
+  REQUIRE(before < 0.2 * bound);
+  detail::smooth_curve_on_surface(h.atlas, s, 8, spacing, 0.15);
+  const double after = tightest(turn_radii(developed(s, k - 3 * m, k + 3 * m, h.tube.radius), window, 0));
+  CHECK(after > bound);
 }
 
 TEST_CASE("curve smoothing: a curve without kinks is left exactly as lifted", "[spiral]") {

@@ -58,7 +58,7 @@ struct SpiralOptions {
   /// Curve samples per unit of parameter x (0: about four per `width`). Samples of all lines of
   /// a cylinder share one x grid, so samples of adjacent windings line up (the rulings).
   double sample_spacing = 0;
-  /// Taubin smoothing steps of the lifted curve on the surface (detail/curve_smoothing.hpp):
+  /// Smoothing passes of the lifted curve on the surface (detail/curve_smoothing.hpp):
   /// a line straight in the domain kinks on the surface where the parameterization does, and
   /// the flat outline then turns too tightly for a zipper. 0: the curve as lifted.
   int smoothing_steps = 8;
