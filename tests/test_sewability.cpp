@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <functional>
 
 #include "option_checks.hpp"
 #include "ribbon_support.hpp"
@@ -99,6 +100,43 @@ TEST_CASE("sewability: a wide strip passes, a short stub is a sliver", "[sewabil
   CHECK(bad.violations[0].kind == "sliver");
   CHECK(bad.violations[0].piece == 1);
   CHECK(bad.violations[0].value == Approx(10)); // 10 mm of zipper < 2 widths
+}
+
+TEST_CASE("sewability: a thin piece zipped on both sides is a sliver, a taper into the open boundary at its widest",
+          "[sewability]") {
+  // 300 mm long for a 10 mm ribbon; its right side `wide(i)` mm from the left, a zipper or the
+  // open boundary (the ribbon where the zipper runs into it at START).
+  auto strip = [](const std::function<double(int)>& wide, bool open_side) {
+    RibbonBoundary b = test::strip_boundary(
+        31, [](int i) { return Eigen::Vector3d(10 * i, 0, 0); }, [&](int i) { return Eigen::Vector3d(10 * i, wide(i), 0); });
+    for (RibbonVertex& v : b.cycle) {
+      v.arc_length *= 10;
+      if (open_side && v.side == RibbonSide::right) v.side = RibbonSide::open, v.curve_point = -1;
+    }
+    return triangulate_ribbon(b);
+  };
+  const auto three = [](int) { return 3.0; };
+  // Tapers from 2 mm (no closer to itself than the 2 mm clearance).
+  const auto rising = [](int i) { return 2 + 4 * i / 30.0; };     // 2 -> 6 mm
+  const auto rising_thin = [](int i) { return 2 + i / 30.0; };    // 2 -> 3 mm
+  // Zipped on both sides, 3 mm wide all along: thinner than half a width.
+  const Ribbon zipped = strip(three, false);
+  const Sewability bad = check_sewability(zipped, unfold(zipped), 10);
+  REQUIRE(bad.violations.size() == 1);
+  CHECK(bad.violations[0].kind == "sliver");
+  CHECK(bad.violations[0].value == Approx(3).epsilon(0.05)); // 2 area / perimeter
+  CHECK(bad.violations[0].bound == Approx(5));
+  // A taper wider than half a width at one end: thin on average (2 area / perimeter 3.9 < 5),
+  // not a sliver.
+  const Ribbon taper = strip(rising, true);
+  const Sewability ok = check_sewability(taper, unfold(taper), 10);
+  CHECK(ok.violations.empty());
+  // A taper that never gets wider than 3 mm is one.
+  const Ribbon thin_taper = strip(rising_thin, true);
+  const Sewability scrap = check_sewability(thin_taper, unfold(thin_taper), 10);
+  REQUIRE(scrap.violations.size() == 1);
+  CHECK(scrap.violations[0].kind == "sliver");
+  CHECK(scrap.violations[0].value == Approx(3).epsilon(0.05)); // its longest ruling
 }
 
 TEST_CASE("sewability: a kink of the zipper is reported on its side, at its arc length", "[sewability]") {

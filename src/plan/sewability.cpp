@@ -317,9 +317,25 @@ void check_self_distance(const PieceOutline& o, const SewabilityBounds& b, int p
   }
 }
 
-void check_sliver(const PieceOutline& o, double width, const SewabilityBounds& b, int piece, int sheet, Sewability& out) {
+// The longest ruling of a piece (the ribbon's width at its widest there), 0 if it has none.
+double widest_ruling(const Ribbon& ribbon, const FlatPiece& piece) {
+  const Mesh& pm = piece.mesh();
+  const Mesh& rm = ribbon.mesh();
+  double widest = 0;
+  for (Edge e : pm.edges()) {
+    const Vertex la = pm.vertex(e, 0), lb = pm.vertex(e, 1);
+    const Halfedge rh = rm.halfedge(piece.ribbon_vertex(la), piece.ribbon_vertex(lb));
+    if (rh == Mesh::null_halfedge() || !ribbon.is_ruling(rm.edge(rh))) continue;
+    widest = std::max(widest, (piece.position(la) - piece.position(lb)).norm());
+  }
+  return widest;
+}
+
+void check_sliver(const PieceOutline& o, double widest, double width, const SewabilityBounds& b, int piece, int sheet,
+                  Sewability& out) {
   const std::size_t m = o.points.size();
   double area = 0, perimeter = 0, left = 0, right = 0;
+  double open = 0;
   Vector2d centre = Vector2d::Zero();
   for (std::size_t i = 0; i < m; ++i) {
     const Vector2d& p = o.points[i];
@@ -329,14 +345,24 @@ void check_sliver(const PieceOutline& o, double width, const SewabilityBounds& b
     perimeter += len;
     if (o.side[i] == int(RibbonSide::left)) left += len;
     if (o.side[i] == int(RibbonSide::right)) right += len;
+    if (o.kind[i] == EdgeKind::open) open += len;
     centre += p;
   }
   centre /= double(m);
   const double zipper = std::max(left, right), thickness = perimeter > 0 ? 2 * std::abs(area) / perimeter : 0;
   if (zipper < b.sliver_widths * width) {
     out.violations.push_back({"sliver", piece, sheet, centre, zipper, b.sliver_widths * width, {}, std::nan("")});
-  } else if (thickness < 0.5 * width) {
-    out.violations.push_back({"sliver", piece, sheet, centre, thickness, 0.5 * width, {}, std::nan("")});
+    return;
+  }
+  // Where the zipper meets the open boundary the ribbon tapers from nothing to its width over a
+  // winding by design (START, END, a Fermat turn): a piece running a width or more along the
+  // boundary is thin on average wherever it is cut (a whole winding's taper: 2 area / perimeter
+  // about a quarter width), so it is held to half a width at its widest instead: its longest
+  // ruling, or without one (all fill) twice its mean thickness, a straight taper's widest end.
+  const bool taper = open >= width;
+  const double measured = !taper ? thickness : widest > 0 ? widest : 2 * thickness;
+  if (measured < 0.5 * width) {
+    out.violations.push_back({"sliver", piece, sheet, centre, measured, 0.5 * width, {}, std::nan("")});
   }
 }
 
@@ -360,7 +386,7 @@ Sewability check_sewability(const Ribbon& ribbon, const Layout& layout, double w
     const int number = int(pi) + 1, sheet = piece.sheet + 1;
     check_turns(o, b, b.end_guard, number, sheet, out);
     check_self_distance(o, b, number, sheet, out);
-    check_sliver(o, width_mm, b, number, sheet, out);
+    check_sliver(o, widest_ruling(ribbon, piece), width_mm, b, number, sheet, out);
   }
   return out;
 }

@@ -772,7 +772,8 @@ Growth grow_pieces(const Ribbon& ribbon, const std::vector<Face>& spine, const U
 namespace {
 
 // Per piece of a pass whether the plan's sliver check would flag it (less than `sliver`, two
-// widths, of zipper on its longer side, or thinner than half a width by 2 area / perimeter), and
+// widths, of zipper on its longer side, or thinner than half a width by 2 area / perimeter, a
+// taper along the open boundary at its widest), and
 // the run between spine cuts it lies on (-1 for a piece off the spine).
 struct PieceShapes {
   std::vector<char> sliver;
@@ -791,22 +792,30 @@ PieceShapes piece_shapes(const Ribbon& ribbon, const Growth& g, const std::vecto
   for (std::size_t i = 0; i < g.pieces.size(); ++i) {
     double area = 0, perimeter = 0;
     std::array<double, 2> zipper{0, 0};
+    double open = 0;   // along the open boundary, where the ribbon tapers by design
+    double widest = 0; // the longest ruling
     int first = std::numeric_limits<int>::max();
     for (Face f : g.pieces[i].faces) {
       if (spine_at[f.idx()] >= 0) first = std::min(first, spine_at[f.idx()]);
       const auto c = ribbon.corners(f);
       area += 0.5 * (ribbon.position(c[1]) - ribbon.position(c[0])).cross(ribbon.position(c[2]) - ribbon.position(c[0])).norm();
       for (Halfedge h : CGAL::halfedges_around_face(m.halfedge(f), m)) {
+        if (ribbon.is_ruling(m.edge(h))) {
+          widest = std::max(widest, (ribbon.position(m.source(h)) - ribbon.position(m.target(h))).norm());
+        }
         const bool border = m.is_border(m.opposite(h));
         if (!border && owner[m.face(m.opposite(h)).idx()] == int(i)) continue; // inside the piece
         const Vertex a = m.source(h), b = m.target(h);
         const double length = (ribbon.position(a) - ribbon.position(b)).norm();
         perimeter += length;
         if (border && zipper_edge(ribbon, a, b)) zipper[ribbon.side(a) == RibbonSide::left ? 0 : 1] += length;
+        else if (border) open += length;
       }
     }
     const double thickness = perimeter > 0 ? 2 * area / perimeter : 0;
-    out.sliver.push_back(std::max(zipper[0], zipper[1]) < sliver || thickness < sliver / 4);
+    const bool taper = open >= sliver / 2; // as check_sewability(): held to half a width at its widest
+    const double measured = !taper ? thickness : widest > 0 ? widest : 2 * thickness;
+    out.sliver.push_back(std::max(zipper[0], zipper[1]) < sliver || measured < sliver / 4);
     out.run.push_back(first == std::numeric_limits<int>::max()
                           ? -1
                           : int(std::upper_bound(cuts.begin(), cuts.end(), first) - cuts.begin()));

@@ -42,7 +42,9 @@ struct SewabilityBounds {
   /// 0: 5 * min_self_distance.
   double self_neighbourhood = 0;
   /// A piece is a sliver when it carries less zipper than this many ribbon widths (on its
-  /// longer side) or is thinner (2 area / perimeter) than half a width.
+  /// longer side) or is thinner (2 area / perimeter) than half a width; a piece running a width
+  /// or more along the open boundary, where the ribbon tapers by design, is thinner than half a
+  /// width at its widest (its longest ruling; without one, twice its mean thickness).
   double sliver_widths = 2;
   /// Throws zipit::OptionError naming the field ("sewability.min_self_distance", ...).
   void validate() const;
