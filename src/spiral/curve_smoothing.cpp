@@ -69,9 +69,10 @@ double periodic_distance(const Eigen::Vector2d& a, const Eigen::Vector2d& b, dou
   return std::hypot(dx, a.y() - b.y());
 }
 
-// Per sample whether it lies within `reach` samples or `arc_reach` along the curve of a kink: a sample where the curve turns
-// within the surface's tangent plane (geodesically: the surface's own bending is not counted)
-// tighter than `radius`. Elsewhere the lifted curve is left exactly as it was.
+// Per sample whether it lies within `reach` samples or `arc_reach` along the curve of a kink: a
+// sample where the curve turns within the surface's tangent plane (geodesically: the surface's
+// own bending is not counted) tighter than `radius`. Elsewhere the lifted curve is left exactly
+// as it was.
 std::vector<char> kink_mask(const Spiral& sp, const std::vector<std::unique_ptr<ChartProjector>>& projectors,
                             const std::vector<char>& fixed, double radius, int reach, double arc_reach) {
   const std::size_t n = sp.points.size();
@@ -133,10 +134,11 @@ void smooth_curve_on_surface(const CylinderAtlas& atlas, Spiral& sp, int steps, 
   // sigma = 0.1 spacing, rounds a corner of angle phi to a radius of about 2.5 sigma / phi
   // (corners up to 55 degrees end wider than the sewability bound, 0.25 width) and moves the
   // curve sideways only about sigma phi / 5 (0.15 spacing drew the T's curve so far into its
-  // junction that a fill there turned by 89 degrees). Its `steps` passes take sigma / sqrt(steps) each
-  // (they add up to sigma) and project back onto the surface in between. Where samples are
-  // sparser than that, the Gaussian sees no neighbour, and Taubin's lambda/mu pairs (a shrink
-  // step and an inflate step, so long windings keep their place) smooth sample by sample.
+  // junction that a fill there turned by 89 degrees). Its `steps` passes take sigma /
+  // sqrt(steps) each (they add up to sigma) and project back onto the surface in between.
+  // Where samples are sparser than that, the Gaussian sees no neighbour, and Taubin's lambda/mu
+  // pairs (a shrink step and an inflate step, so long windings keep their place) smooth sample
+  // by sample.
   // Both reach six samples or four sigma (whichever is further) either side of a kink.
   const double sigma = 0.1 * spacing;
   const double pass_sigma = sigma / std::sqrt(double(steps));
@@ -194,7 +196,9 @@ void smooth_curve_on_surface(const CylinderAtlas& atlas, Spiral& sp, int steps, 
     }
   }
   std::vector<Eigen::Vector3d> target(n);
-  std::vector<double> s(n, 0.0); // arc length along each line
+  // Arc length along each line; a line's first sample may be the previous line's last, so a
+  // line's values carry an offset, and only differences within one line are read.
+  std::vector<double> s(n, 0.0);
   for (int step = 0; step < steps; ++step) {
     for (const SpiralLine& ln : sp.lines) {
       for (std::size_t i = ln.first + 1; i <= ln.last; ++i) {
