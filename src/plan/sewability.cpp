@@ -8,6 +8,7 @@
 #include <unordered_set>
 
 #include "zipit/mesh/error.hpp"
+#include "zipit/unfold/detail/sliver_thickness.hpp"
 
 namespace zipit {
 
@@ -349,20 +350,14 @@ void check_sliver(const PieceOutline& o, double widest, double width, const Sewa
     centre += p;
   }
   centre /= double(m);
-  const double zipper = std::max(left, right), thickness = perimeter > 0 ? 2 * std::abs(area) / perimeter : 0;
+  const double zipper = std::max(left, right);
   if (zipper < b.sliver_widths * width) {
     out.violations.push_back({"sliver", piece, sheet, centre, zipper, b.sliver_widths * width, {}, std::nan("")});
     return;
   }
-  // Where the zipper meets the open boundary the ribbon tapers from nothing to its width over a
-  // winding by design (START, END, a Fermat turn): a piece running a width or more along the
-  // boundary is thin on average wherever it is cut (a whole winding's taper: 2 area / perimeter
-  // about a quarter width), so it is held to half a width at its widest instead: its longest
-  // ruling, or without one (all fill) twice its mean thickness, a straight taper's widest end.
-  const bool taper = open >= width;
-  const double measured = !taper ? thickness : widest > 0 ? widest : 2 * thickness;
-  if (measured < 0.5 * width) {
-    out.violations.push_back({"sliver", piece, sheet, centre, measured, 0.5 * width, {}, std::nan("")});
+  const double thickness = detail::sliver_thickness(area, perimeter, open, widest, width);
+  if (thickness < 0.5 * width) {
+    out.violations.push_back({"sliver", piece, sheet, centre, thickness, 0.5 * width, {}, std::nan("")});
   }
 }
 

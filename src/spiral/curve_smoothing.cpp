@@ -208,7 +208,7 @@ void smooth_curve_on_surface(const CylinderAtlas& atlas, Spiral& sp, int steps, 
     for (const SpiralLine& ln : sp.lines) {
       for (std::size_t i = ln.first; i <= ln.last; ++i) {
         target[i] = sp.points[i].position;
-        if (!movable(i) || i == ln.first || i == ln.last) continue;
+        if (!movable(i)) continue; // a line's ends are fixed
         // The samples' mean weighted by the Gaussian and by the arc each stands for, so a
         // densely sampled stretch does not outweigh a sparse one.
         Eigen::Vector3d sum = Eigen::Vector3d::Zero();

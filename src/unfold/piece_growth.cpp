@@ -21,6 +21,7 @@
 #include "zipit/mesh/error.hpp"
 #include "zipit/ribbon/detail/disk_mesh.hpp"
 #include "zipit/unfold/bed_fit.hpp"
+#include "zipit/unfold/detail/sliver_thickness.hpp"
 #include "zipit/unfold/detail/nesting.hpp"
 
 namespace zipit::detail {
@@ -812,10 +813,9 @@ PieceShapes piece_shapes(const Ribbon& ribbon, const Growth& g, const std::vecto
         else if (border) open += length;
       }
     }
-    const double thickness = perimeter > 0 ? 2 * area / perimeter : 0;
-    const bool taper = open >= sliver / 2; // as check_sewability(): held to half a width at its widest
-    const double measured = !taper ? thickness : widest > 0 ? widest : 2 * thickness;
-    out.sliver.push_back(std::max(zipper[0], zipper[1]) < sliver || measured < sliver / 4);
+    const double width = sliver / 2; // two mean ruling lengths
+    out.sliver.push_back(std::max(zipper[0], zipper[1]) < sliver ||
+                         sliver_thickness(area, perimeter, open, widest, width) < width / 2);
     out.run.push_back(first == std::numeric_limits<int>::max()
                           ? -1
                           : int(std::upper_bound(cuts.begin(), cuts.end(), first) - cuts.begin()));
